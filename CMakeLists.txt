@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(fuzzynav VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Fuzzy-logic toolkit with a UAV path-tracking and obstacle-avoidance application")
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(FUZZYNAV_MASTER_PROJECT ON)
+else()
+  set(FUZZYNAV_MASTER_PROJECT OFF)
+endif()
+
+option(FUZZYNAV_BUILD_TESTS "Build the tests" ${FUZZYNAV_MASTER_PROJECT})
+option(FUZZYNAV_BUILD_TOOLS "Build the command-line tools" ${FUZZYNAV_MASTER_PROJECT})
+option(FUZZYNAV_BUILD_EXAMPLES "Build the C++ examples" ${FUZZYNAV_MASTER_PROJECT})
+option(FUZZYNAV_INSTALL "Generate the install target" ${FUZZYNAV_MASTER_PROJECT})
+option(FUZZYNAV_WERROR "Treat warnings as errors" OFF)
+option(FUZZYNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(FuzzynavHelpers)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(fuzzy)
+
+if(FUZZYNAV_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(FUZZYNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(FUZZYNAV_INSTALL)
+  include(FuzzynavInstall)
+endif()

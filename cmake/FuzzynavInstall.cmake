@@ -1,0 +1,1 @@
+# Installed by the scaffolding helper: headers, library, export set, config files.

@@ -1,0 +1,7 @@
+add_executable(example_tipper tipper.cpp)
+fuzzynav_target_options(example_tipper)
+target_link_libraries(example_tipper PRIVATE fuzzynav::fuzzy)
+target_compile_definitions(example_tipper PRIVATE FUZZYNAV_RULES_DIR="${PROJECT_SOURCE_DIR}/rules")
+if(FUZZYNAV_BUILD_TESTS)
+  add_test(NAME example_tipper COMMAND example_tipper)
+endif()

@@ -1,0 +1,32 @@
+add_library(fuzzynav_fuzzy
+  src/aggregate.cpp
+  src/defuzzify.cpp
+  src/engine.cpp
+  src/engine_spec.cpp
+  src/hedge.cpp
+  src/json.cpp
+  src/norm.cpp
+  src/rule.cpp
+  src/rule_parser.cpp
+  src/term.cpp
+  src/variable.cpp
+)
+add_library(fuzzynav::fuzzy ALIAS fuzzynav_fuzzy)
+set_target_properties(fuzzynav_fuzzy PROPERTIES
+  OUTPUT_NAME fuzzynav_fuzzy
+  EXPORT_NAME fuzzy
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+fuzzynav_target_options(fuzzynav_fuzzy)
+target_include_directories(fuzzynav_fuzzy
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fuzzynav_fuzzy
+  PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+
+if(FUZZYNAV_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,12 @@
+#pragma once
+
+/// Umbrella header: the whole fuzzy engine.
+#include <fuzzy/engine.hpp>
+#include <fuzzy/engine_spec.hpp>
+#include <fuzzy/error.hpp>
+#include <fuzzy/hedge.hpp>
+#include <fuzzy/json.hpp>
+#include <fuzzy/norm.hpp>
+#include <fuzzy/rule.hpp>
+#include <fuzzy/term.hpp>
+#include <fuzzy/variable.hpp>

@@ -1,0 +1,100 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fuzzy {
+
+/// The membership function shapes. Parameters follow fuzzylite's order.
+///
+/// | shape                | params                                   |
+/// |----------------------|------------------------------------------|
+/// | triangle             | a b c            (a <= b <= c)           |
+/// | trapezoid            | a b c d          (a <= b <= c <= d)      |
+/// | rectangle            | start end        (start <= end)          |
+/// | ramp                 | start end        (rising if start < end) |
+/// | spike                | center width     (width > 0)             |
+/// | cosine               | center width     (width > 0)             |
+/// | gaussian             | mean sd          (sd > 0)                |
+/// | gaussian-product     | mean_a sd_a mean_b sd_b                  |
+/// | bell                 | center width slope (width > 0)           |
+/// | sigmoid              | inflection slope                         |
+/// | sigmoid-difference   | left rising falling right                |
+/// | sigmoid-product      | left rising falling right                |
+/// | s-shape              | start end        (start < end)           |
+/// | z-shape              | start end        (start < end)           |
+/// | pi-shape             | bottom_left top_left top_right bottom_right |
+/// | concave              | inflection end   (inflection != end)     |
+/// | binary               | start direction  (direction != start)    |
+/// | discrete             | x1 y1 x2 y2 ...  (x ascending, y >= 0)   |
+/// | constant             | value            (Takagi-Sugeno output)  |
+/// | linear               | c_1 ... c_n k    (one per input, then k) |
+enum class Shape {
+  triangle,
+  trapezoid,
+  rectangle,
+  ramp,
+  spike,
+  cosine,
+  gaussian,
+  gaussian_product,
+  bell,
+  sigmoid,
+  sigmoid_difference,
+  sigmoid_product,
+  s_shape,
+  z_shape,
+  pi_shape,
+  concave,
+  binary,
+  discrete,
+  constant,
+  linear,
+};
+
+/// Every shape, in declaration order.
+std::span<const Shape> all_shapes() noexcept;
+/// The rulebase name of a shape, kebab-case (`"gaussian-product"`).
+std::string_view to_string(Shape shape) noexcept;
+/// The shape called `name`, or nothing.
+std::optional<Shape> shape_from_string(std::string_view name) noexcept;
+
+/// True for shapes whose membership is piecewise linear in x (triangle,
+/// trapezoid, rectangle, ramp, discrete, constant): the exact defuzzifiers
+/// apply to them.
+bool is_piecewise_linear(Shape shape) noexcept;
+/// True for shapes that are monotonic in x and can be inverted, as Tsukamoto
+/// needs (ramp, sigmoid, s-shape, z-shape, concave).
+bool is_monotonic(Shape shape) noexcept;
+/// True for shapes whose value does not depend on x (constant, linear):
+/// Takagi-Sugeno consequents.
+bool is_takagi_sugeno(Shape shape) noexcept;
+
+/// A named membership function: a shape, its parameters and a height
+/// (the membership is scaled by `height`, in (0, 1]).
+struct Term {
+  std::string name;
+  Shape shape = Shape::triangle;
+  std::vector<double> params;
+  double height = 1.0;
+
+  friend bool operator==(const Term&, const Term&) = default;
+};
+
+/// Checks the parameter count and order of a shape. `input_count` is the
+/// number of input variables (the `linear` shape needs input_count + 1
+/// coefficients). Returns a message without location ("triangle needs
+/// a <= b <= c, got [5, 2, 7]"), or nothing when the parameters are valid.
+std::optional<std::string> check_params(Shape shape, std::span<const double> params,
+                                        std::size_t input_count = 0);
+
+/// The membership of `x` in `term`, in [0, term.height]. Convenience for
+/// plotting and tests; the engine uses a compiled form. `inputs` are the
+/// input values a `linear` term reads. NaN in gives NaN.
+double membership(const Term& term, double x, std::span<const double> inputs = {});
+
+}  // namespace fuzzy

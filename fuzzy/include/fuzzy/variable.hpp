@@ -1,0 +1,92 @@
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fuzzy/norm.hpp>
+#include <fuzzy/term.hpp>
+
+namespace fuzzy {
+
+/// How an output variable turns its fuzzy set into one number.
+enum class Defuzzifier {
+  centroid,             ///< centre of gravity of the aggregated set (integral)
+  bisector,             ///< the x that splits the aggregated area in half (integral)
+  mean_of_maximum,      ///< midpoint of the smallest and largest maximisers
+  smallest_of_maximum,  ///< smallest x where the set is maximal
+  largest_of_maximum,   ///< largest x where the set is maximal
+  weighted_average,     ///< sum(w z) / sum(w) over activated terms (the paper's Eq. 9)
+  weighted_sum,         ///< sum(w z) over activated terms
+};
+
+/// Every defuzzifier, in declaration order.
+std::span<const Defuzzifier> all_defuzzifiers() noexcept;
+/// The rulebase name of a defuzzifier, kebab-case (`"weighted-average"`).
+std::string_view to_string(Defuzzifier d) noexcept;
+/// The defuzzifier called `name`, or nothing.
+std::optional<Defuzzifier> defuzzifier_from_string(std::string_view name) noexcept;
+/// True for centroid, bisector and the three maximum methods (they integrate
+/// or search the aggregated set over the output range).
+bool is_integral(Defuzzifier d) noexcept;
+
+/// How a weighted defuzzifier reads a term's value z for an activation w.
+enum class WeightedType {
+  automatic,      ///< Takagi-Sugeno when every term is constant/linear, else Tsukamoto
+  takagi_sugeno,  ///< z = the term's value (constant or linear in the inputs)
+  tsukamoto,      ///< z = the x where the monotonic term equals w
+};
+std::string_view to_string(WeightedType t) noexcept;
+std::optional<WeightedType> weighted_type_from_string(std::string_view name) noexcept;
+
+/// An input: a name, a range [min, max] and its terms.
+/// Class invariant (checked by `validate`): min < max, finite; unique term names.
+struct InputVariable {
+  std::string name;
+  std::string description;
+  bool enabled = true;
+  double min = 0.0;
+  double max = 1.0;
+  /// Clamp the input value to [min, max] before fuzzification.
+  bool lock_range = false;
+  std::vector<Term> terms;
+
+  friend bool operator==(const InputVariable&, const InputVariable&) = default;
+};
+
+/// An output: range, terms, how rule activations are aggregated and
+/// defuzzified, and what to report when no rule fires.
+struct OutputVariable {
+  std::string name;
+  std::string description;
+  bool enabled = true;
+  double min = 0.0;
+  double max = 1.0;
+  /// Clamp the crisp output to [min, max].
+  bool lock_range = false;
+  /// Combines the activated terms into one set. Integral defuzzifiers need it
+  /// (maximum when absent). For weighted defuzzifiers, when present, the
+  /// activations of one term are first combined with it; when absent every
+  /// activation counts on its own (Eq. 9).
+  std::optional<SNorm> aggregation = SNorm::maximum;
+  Defuzzifier defuzzifier = Defuzzifier::centroid;
+  /// Integral defuzzifiers: absent = exact (breakpoints for piecewise-linear
+  /// sets, adaptive quadrature otherwise); a number = fuzzylite's midpoint
+  /// sampling with that many samples.
+  std::optional<int> resolution;
+  WeightedType weighted_type = WeightedType::automatic;
+  /// The value when no rule fires (NaN when not declared).
+  double default_value = std::numeric_limits<double>::quiet_NaN();
+  /// When no rule fires, keep the previous value (only meaningful for stateful
+  /// users; the immutable Engine reports `default_value`. Kept for interop.)
+  bool lock_previous = false;
+  std::vector<Term> terms;
+
+  friend bool operator==(const OutputVariable& a, const OutputVariable& b);
+};
+
+}  // namespace fuzzy

@@ -1,0 +1,7 @@
+add_executable(fuzzy_cli fuzzy_cli.cpp)
+set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
+fuzzynav_target_options(fuzzy_cli)
+target_link_libraries(fuzzy_cli PRIVATE fuzzynav::fuzzy)
+if(FUZZYNAV_INSTALL)
+  install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

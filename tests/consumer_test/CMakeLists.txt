@@ -1,0 +1,1 @@
+# tests/consumer_test

@@ -1,0 +1,12 @@
+set(libs fuzzynav::fuzzy)
+
+fuzzynav_add_test(test_norms test_norms.cpp LIBS ${libs})
+fuzzynav_add_test(test_shapes test_shapes.cpp LIBS ${libs})
+fuzzynav_add_test(test_rule_parser test_rule_parser.cpp LIBS ${libs})
+fuzzynav_add_test(test_validate test_validate.cpp LIBS ${libs})
+fuzzynav_add_test(test_json test_json.cpp LIBS ${libs})
+fuzzynav_add_test(test_engine test_engine.cpp LIBS ${libs})
+fuzzynav_add_test(test_defuzzify test_defuzzify.cpp LIBS ${libs})
+fuzzynav_add_test(test_tipper_golden test_tipper_golden.cpp LIBS ${libs})
+# Replaces the global operator new to count allocations: its own executable.
+fuzzynav_add_test(test_threads_alloc test_threads_alloc.cpp LIBS ${libs} Threads::Threads)
