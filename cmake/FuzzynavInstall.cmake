@@ -1,1 +1,61 @@
-# Installed by the scaffolding helper: headers, library, export set, config files.
+# Install and export: headers, libraries, CLI data, and the package config that makes
+# `find_package(fuzzynav)` provide the namespaced targets (fuzzynav::fuzzy, ...).
+#
+# Included from the top-level CMakeLists.txt (after the modules are added) when
+# FUZZYNAV_INSTALL is ON. To export another module, call
+# `fuzzynav_install_module(<target> <include dir>)` below; it joins the same export set,
+# and the config file needs no change unless the module brings a new dependency
+# (add its find_dependency() to cmake/fuzzynavConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+
+set(FUZZYNAV_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/fuzzynav"
+    CACHE STRING "Where fuzzynavConfig.cmake is installed, relative to the prefix")
+set(FUZZYNAV_INSTALL_RULESDIR "${CMAKE_INSTALL_DATADIR}/fuzzynav/rules")
+
+# fuzzynav_install_module(<target> <include dir>): installs the headers found in
+# <include dir> (e.g. fuzzy/include, holding fuzzy/*.hpp) under include/ and the library
+# <target> into the export set `fuzzynavTargets` (its EXPORT_NAME gives fuzzynav::<name>).
+# The target itself declares `$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>`.
+function(fuzzynav_install_module target include_dir)
+  install(DIRECTORY "${include_dir}/"
+          DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+          COMPONENT fuzzynav_development
+          FILES_MATCHING PATTERN "*.hpp")
+  install(TARGETS ${target}
+          EXPORT fuzzynavTargets
+          ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT fuzzynav_development
+          LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT fuzzynav_runtime
+                  NAMELINK_COMPONENT fuzzynav_development
+          RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT fuzzynav_runtime)
+endfunction()
+
+fuzzynav_install_module(fuzzynav_fuzzy "${PROJECT_SOURCE_DIR}/fuzzy/include")
+if(TARGET fuzzynav_uav)
+  fuzzynav_install_module(fuzzynav_uav "${PROJECT_SOURCE_DIR}/uav/include")
+endif()
+
+install(EXPORT fuzzynavTargets
+        NAMESPACE fuzzynav::
+        FILE fuzzynavTargets.cmake
+        DESTINATION "${FUZZYNAV_INSTALL_CMAKEDIR}"
+        COMPONENT fuzzynav_development)
+
+# Rulebases and their schema: data read at run time (`fuzzynav_RULES_DIR` in the config).
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/rules/"
+        DESTINATION "${FUZZYNAV_INSTALL_RULESDIR}"
+        COMPONENT fuzzynav_runtime
+        FILES_MATCHING PATTERN "*.json")
+
+configure_package_config_file(
+  "${CMAKE_CURRENT_LIST_DIR}/fuzzynavConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/fuzzynavConfig.cmake"
+  INSTALL_DESTINATION "${FUZZYNAV_INSTALL_CMAKEDIR}"
+  PATH_VARS FUZZYNAV_INSTALL_RULESDIR)
+write_basic_package_version_file(
+  "${PROJECT_BINARY_DIR}/fuzzynavConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/fuzzynavConfig.cmake"
+              "${PROJECT_BINARY_DIR}/fuzzynavConfigVersion.cmake"
+        DESTINATION "${FUZZYNAV_INSTALL_CMAKEDIR}"
+        COMPONENT fuzzynav_development)

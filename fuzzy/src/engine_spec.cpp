@@ -1,1 +1,652 @@
-// engine_spec
+// Validation of an EngineSpec, name resolution of its rules, and the
+// classic engine type it amounts to.
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <fuzzy/engine_spec.hpp>
+#include <fuzzy/error.hpp>
+#include <fuzzy/rule.hpp>
+#include <fuzzy/term.hpp>
+#include <fuzzy/variable.hpp>
+
+#include "resolved.hpp"
+
+namespace fuzzy {
+namespace {
+
+using detail::ResolvedConsequent;
+using detail::ResolvedExpression;
+using detail::ResolvedProposition;
+using detail::ResolvedRule;
+
+// Shortest text that reads back as the same double ("5", "0.1", "inf", "nan").
+std::string format_number(double value) {
+  std::array<char, 32> buffer{};
+  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  if (ec != std::errc{}) return "?";
+  return std::string(buffer.data(), end);
+}
+
+std::string format_range(double min, double max) {
+  return "[" + format_number(min) + ", " + format_number(max) + "]";
+}
+
+// A user-supplied string in a message: quoted, control characters replaced,
+// very long strings shortened.
+std::string quote(std::string_view s) {
+  constexpr std::size_t k_max_shown = 60;
+  std::string out = "'";
+  for (char ch : s.substr(0, k_max_shown)) {
+    const auto c = static_cast<unsigned char>(ch);
+    out += (c < 0x20 || c == 0x7F) ? '?' : ch;
+  }
+  if (s.size() > k_max_shown) out += "...";
+  return out + "'";
+}
+
+// One reference token of a JSON pointer (RFC 6901: '~' -> "~0", '/' -> "~1").
+std::string pointer_token(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string index_pointer(const std::string& base, std::string_view field, std::size_t i) {
+  return base + "/" + std::string(field) + "/" + std::to_string(i);
+}
+
+[[noreturn]] void fail(const std::string& pointer, const std::string& what) {
+  throw Error(pointer + ": " + what);
+}
+
+std::string format_pos(SourcePos pos) {
+  return std::to_string(pos.line) + ":" + std::to_string(pos.column);
+}
+
+// "a, b, c" (at most 20 names, then "... (N more)"); "none" when empty.
+template <typename Range, typename Name>
+std::string name_list(const Range& items, Name name_of) {
+  constexpr std::size_t k_max_listed = 20;
+  std::string out;
+  std::size_t n = 0;
+  for (const auto& item : items) {
+    if (n == k_max_listed) {
+      out += ", ... (" + std::to_string(std::size(items) - k_max_listed) + " more)";
+      break;
+    }
+    if (n++ > 0) out += ", ";
+    out += name_of(item);
+  }
+  return n == 0 ? std::string("none") : out;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+// Levenshtein distance, case-insensitive, giving up beyond `limit`.
+std::size_t edit_distance(std::string_view a_in, std::string_view b_in, std::size_t limit) {
+  const std::string a = lower(a_in);
+  const std::string b = lower(b_in);
+  const std::size_t gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
+  if (gap > limit) return limit + 1;
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest candidate within a small distance.
+template <typename Range, typename Name>
+std::string suggestion(std::string_view wrong, const Range& items, Name name_of) {
+  const std::size_t limit = wrong.size() <= 3 ? 1 : 2;
+  std::size_t best = limit + 1;
+  std::string best_name;
+  for (const auto& item : items) {
+    const std::string candidate = name_of(item);
+    const std::size_t d = edit_distance(wrong, candidate, limit);
+    if (d < best) {
+      best = d;
+      best_name = candidate;
+    }
+  }
+  return best <= limit ? "; did you mean " + quote(best_name) + "?" : std::string();
+}
+
+// "1 cell", "5 cells".
+std::string count(std::size_t n, std::string_view noun) {
+  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
+bool is_finite(double x) { return std::isfinite(x); }
+
+// Names in a rulebase must be usable in the rule language.
+void check_name(const std::string& pointer, std::string_view what, const std::string& name) {
+  if (!detail::is_identifier(name)) {
+    fail(pointer, "invalid " + std::string(what) + " name " + quote(name) +
+                      " (names are [A-Za-z_][A-Za-z0-9_.]*)");
+  }
+  if (detail::is_rule_keyword(name)) {
+    fail(pointer,
+         quote(name) + " is a keyword of the rule language and cannot name a " + std::string(what));
+  }
+}
+
+// "constant or linear", "ramp, sigmoid, s-shape, z-shape or concave".
+std::string shape_list(bool (*predicate)(Shape) noexcept) {
+  std::vector<std::string_view> names;
+  for (Shape s : all_shapes()) {
+    if (predicate(s)) names.push_back(to_string(s));
+  }
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+struct VariableIndex {
+  bool is_input = true;
+  std::size_t index = 0;
+};
+
+class Validator {
+ public:
+  explicit Validator(const EngineSpec& spec) : spec_(spec) {}
+
+  // Checks everything; fills `rules` with the resolved rules of every block
+  // (disabled ones too: they are validated all the same).
+  std::vector<ResolvedRule> run() {
+    if (spec_.outputs.empty()) fail("/outputs", "a rulebase needs at least one output variable");
+    for (std::size_t i = 0; i < spec_.inputs.size(); ++i) check_input(i);
+    for (std::size_t i = 0; i < spec_.outputs.size(); ++i) check_output(i);
+    std::vector<ResolvedRule> rules;
+    for (std::size_t b = 0; b < spec_.rule_blocks.size(); ++b) check_block(b, rules);
+    return rules;
+  }
+
+ private:
+  using TermIndex = std::unordered_map<std::string, std::size_t>;
+
+  void check_variable_name(const std::string& base, const std::string& name, bool is_input,
+                           std::size_t index) {
+    const std::string pointer = base + "/name";
+    check_name(pointer, "variable", name);
+    const auto [it, inserted] = variables_.emplace(name, VariableIndex{is_input, index});
+    if (!inserted) {
+      const VariableIndex& other = it->second;
+      fail(pointer, "duplicate variable name " + quote(name) + " (also " +
+                        index_pointer("", other.is_input ? "inputs" : "outputs", other.index) +
+                        "/name)");
+    }
+  }
+
+  void check_range(const std::string& base, double min, double max) {
+    const std::string pointer = base + "/range";
+    if (!is_finite(min) || !is_finite(max)) {
+      fail(pointer, "range must be finite, got " + format_range(min, max));
+    }
+    if (!(min < max)) fail(pointer, "empty or inverted range " + format_range(min, max));
+  }
+
+  // Checks the terms common to inputs and outputs; returns their names.
+  TermIndex check_terms(const std::string& base, const std::vector<Term>& terms, bool is_input) {
+    TermIndex index;
+    for (std::size_t j = 0; j < terms.size(); ++j) {
+      const Term& term = terms[j];
+      const std::string pointer = index_pointer(base, "terms", j);
+      check_name(pointer + "/name", "term", term.name);
+      const auto [it, inserted] = index.emplace(term.name, j);
+      if (!inserted) {
+        fail(pointer + "/name", "duplicate term name " + quote(term.name) + " (also " +
+                                    index_pointer(base, "terms", it->second) + "/name)");
+      }
+      if (is_input && term.shape == Shape::linear) {
+        fail(pointer + "/shape",
+             "'linear' terms are only allowed on outputs (Takagi-Sugeno consequents)");
+      }
+      if (const auto problem = check_params(term.shape, term.params, spec_.inputs.size())) {
+        fail(pointer + "/params", *problem);
+      }
+      if (!(term.height > 0.0 && term.height <= 1.0)) {
+        fail(pointer + "/height", "height must be in (0, 1], got " + format_number(term.height));
+      }
+    }
+    return index;
+  }
+
+  void check_input(std::size_t i) {
+    const InputVariable& v = spec_.inputs[i];
+    const std::string base = index_pointer("", "inputs", i);
+    check_variable_name(base, v.name, true, i);
+    check_range(base, v.min, v.max);
+    input_terms_.push_back(check_terms(base, v.terms, true));
+  }
+
+  void check_output(std::size_t i) {
+    const OutputVariable& v = spec_.outputs[i];
+    const std::string base = index_pointer("", "outputs", i);
+    check_variable_name(base, v.name, false, i);
+    check_range(base, v.min, v.max);
+    output_terms_.push_back(check_terms(base, v.terms, false));
+
+    const bool integral = is_integral(v.defuzzifier);
+    if (integral && !v.aggregation) {
+      fail(base + "/aggregation", "defuzzifier " + quote(to_string(v.defuzzifier)) +
+                                      " needs an aggregation s-norm, got none");
+    }
+    constexpr int k_max_resolution = 10'000'000;
+    if (v.resolution && (*v.resolution < 1 || *v.resolution > k_max_resolution)) {
+      fail(base + "/resolution", "resolution must be in [1, " + std::to_string(k_max_resolution) +
+                                     "], got " + std::to_string(*v.resolution));
+    }
+    if (std::isinf(v.default_value)) {
+      fail(base + "/default", "default must be a finite number (or absent for NaN), got " +
+                                  format_number(v.default_value));
+    }
+    if (integral) {
+      for (std::size_t j = 0; j < v.terms.size(); ++j) {
+        if (v.terms[j].shape == Shape::linear) {
+          fail(index_pointer(base, "terms", j) + "/shape",
+               "'linear' terms need a weighted defuzzifier (weighted-average or weighted-sum), "
+               "not " +
+                   quote(to_string(v.defuzzifier)));
+        }
+      }
+    } else {
+      check_weighted_terms(base, v);
+    }
+  }
+
+  // Weighted defuzzifiers read each term's value (Takagi-Sugeno) or invert it
+  // (Tsukamoto).
+  static void check_weighted_terms(const std::string& base, const OutputVariable& v) {
+    const auto shape_pointer = [&](std::size_t j) {
+      return index_pointer(base, "terms", j) + "/shape";
+    };
+    switch (v.weighted_type) {
+      case WeightedType::takagi_sugeno:
+        for (std::size_t j = 0; j < v.terms.size(); ++j) {
+          if (!is_takagi_sugeno(v.terms[j].shape)) {
+            fail(shape_pointer(j), "weighted_type 'takagi-sugeno' needs " +
+                                       shape_list(is_takagi_sugeno) + " terms, got " +
+                                       quote(to_string(v.terms[j].shape)));
+          }
+        }
+        return;
+      case WeightedType::tsukamoto:
+        for (std::size_t j = 0; j < v.terms.size(); ++j) {
+          if (!is_monotonic(v.terms[j].shape)) {
+            fail(shape_pointer(j), "weighted_type 'tsukamoto' needs monotonic terms (" +
+                                       shape_list(is_monotonic) + "), got " +
+                                       quote(to_string(v.terms[j].shape)));
+          }
+        }
+        return;
+      case WeightedType::automatic:
+        break;
+    }
+    // automatic: Takagi-Sugeno when every term is constant/linear, else
+    // Tsukamoto, which needs every term monotonic.
+    const auto first_other = std::find_if(v.terms.begin(), v.terms.end(),
+                                          [](const Term& t) { return !is_takagi_sugeno(t.shape); });
+    if (first_other == v.terms.end()) return;
+    for (std::size_t j = 0; j < v.terms.size(); ++j) {
+      const Shape shape = v.terms[j].shape;
+      if (!is_monotonic(shape) && !is_takagi_sugeno(shape)) {
+        fail(shape_pointer(j), "defuzzifier " + quote(to_string(v.defuzzifier)) + " needs " +
+                                   shape_list(is_takagi_sugeno) +
+                                   " terms (Takagi-Sugeno) or monotonic terms (Tsukamoto: " +
+                                   shape_list(is_monotonic) + "), got " + quote(to_string(shape)));
+      }
+    }
+    const auto other = static_cast<std::size_t>(first_other - v.terms.begin());
+    for (std::size_t j = 0; j < v.terms.size(); ++j) {
+      const Shape shape = v.terms[j].shape;
+      if (is_takagi_sugeno(shape)) {
+        fail(shape_pointer(j),
+             "defuzzifier " + quote(to_string(v.defuzzifier)) + " cannot mix a " +
+                 quote(to_string(shape)) + " term with the monotonic (Tsukamoto) term at " +
+                 shape_pointer(other) + " (" + quote(to_string(v.terms[other].shape)) +
+                 "); use one kind, or set weighted_type");
+      }
+    }
+  }
+
+  // The JSON form is {"method": ..., "count": ..., "threshold": ..., "comparison": ...}.
+  static void check_activation(const std::string& base, const Activation& a) {
+    const std::string pointer = base + "/activation";
+    const bool counted = a.kind == Activation::Kind::first || a.kind == Activation::Kind::last ||
+                         a.kind == Activation::Kind::highest || a.kind == Activation::Kind::lowest;
+    if (counted && a.count < 1) {
+      fail(pointer + "/count", "activation " + quote(to_string(a.kind)) +
+                                   " needs a rule count >= 1, got " + std::to_string(a.count));
+    }
+    if (!is_finite(a.threshold)) {
+      fail(pointer + "/threshold",
+           "activation threshold must be a finite number, got " + format_number(a.threshold));
+    }
+  }
+
+  // The input (is_input) or output called `name`, or a located error.
+  std::size_t find_variable(const std::string& name, bool want_input, const std::string& where,
+                            std::string_view role) const {
+    const auto it = variables_.find(name);
+    if (it == variables_.end()) {
+      const auto name_of = [](const auto& v) { return v.name; };
+      const std::string kind = want_input ? "inputs" : "outputs";
+      if (want_input) {
+        throw Error(where + "unknown variable " + quote(name) + " (" + kind + ": " +
+                    name_list(spec_.inputs, name_of) + ")" +
+                    suggestion(name, spec_.inputs, name_of));
+      }
+      throw Error(where + "unknown output variable " + quote(name) + " (" + kind + ": " +
+                  name_list(spec_.outputs, name_of) + ")" +
+                  suggestion(name, spec_.outputs, name_of));
+    }
+    if (it->second.is_input != want_input) {
+      throw Error(where + quote(name) + (want_input ? " is an output; " : " is an input; ") +
+                  std::string(role));
+    }
+    return it->second.index;
+  }
+
+  // The term called `term` of input/output `variable`, or a located error.
+  std::size_t find_term(std::size_t variable, bool is_input, const std::string& term,
+                        const std::string& where) const {
+    const TermIndex& index = is_input ? input_terms_[variable] : output_terms_[variable];
+    const auto it = index.find(term);
+    if (it != index.end()) return it->second;
+    const std::vector<Term>& terms =
+        is_input ? spec_.inputs[variable].terms : spec_.outputs[variable].terms;
+    const std::string& name = is_input ? spec_.inputs[variable].name : spec_.outputs[variable].name;
+    const auto name_of = [](const Term& t) { return t.name; };
+    throw Error(where + "unknown term " + quote(term) + " of " + quote(name) +
+                " (terms: " + name_list(terms, name_of) + ")" + suggestion(term, terms, name_of));
+  }
+
+  ResolvedProposition resolve_proposition(const Proposition& p) const {
+    ResolvedProposition out;
+    out.variable = find_variable(p.variable, true, format_pos(p.variable_pos) + ": ",
+                                 "antecedents name input variables");
+    out.hedges = p.hedges;
+    if (p.hedges.empty() || p.hedges.back() != Hedge::any) {
+      out.term = find_term(out.variable, true, p.term, format_pos(p.term_pos) + ": ");
+    }
+    return out;
+  }
+
+  // Iterative post-order walk: an `and` chain makes a deep left spine.
+  ResolvedExpression resolve_expression(const RuleExpression& root) const {
+    struct Frame {
+      const RuleExpression* source;
+      ResolvedExpression target;
+      std::size_t next = 0;
+    };
+    std::vector<Frame> stack;
+    stack.push_back({&root, {}, 0});
+    ResolvedExpression result;
+    while (!stack.empty()) {
+      Frame& frame = stack.back();
+      const RuleExpression& source = *frame.source;
+      if (source.kind == RuleExpression::Kind::proposition) {
+        frame.target.prop = resolve_proposition(source.proposition);
+      } else if (frame.next < source.operands.size()) {
+        if (frame.next == 0) {
+          frame.target.kind = source.kind;
+          frame.target.operands.reserve(source.operands.size());
+        }
+        const RuleExpression* child = &source.operands[frame.next++];
+        stack.push_back({child, {}, 0});  // invalidates `frame`
+        continue;
+      } else {
+        frame.target.kind = source.kind;
+      }
+      ResolvedExpression done = std::move(frame.target);
+      stack.pop_back();
+      if (stack.empty()) {
+        result = std::move(done);
+      } else {
+        stack.back().target.operands.push_back(std::move(done));
+      }
+    }
+    return result;
+  }
+
+  ResolvedRule resolve_rule(std::size_t block, const std::string& pointer,
+                            const std::string& text) const {
+    ParsedRule parsed;
+    try {
+      parsed = parse_rule(text);
+    } catch (const Error& e) {
+      fail(pointer, e.what());
+    }
+    ResolvedRule rule;
+    rule.block = block;
+    rule.text = text;
+    rule.weight = parsed.weight;
+    try {
+      rule.antecedent = resolve_expression(parsed.antecedent);
+      for (const Consequent& c : parsed.consequents) {
+        ResolvedConsequent out;
+        out.output = find_variable(c.variable, false, format_pos(c.variable_pos) + ": ",
+                                   "consequents name output variables");
+        out.hedges = c.hedges;
+        out.term = find_term(out.output, false, c.term, format_pos(c.term_pos) + ": ");
+        rule.consequents.push_back(std::move(out));
+      }
+    } catch (const Error& e) {
+      fail(pointer, e.what());
+    }
+    return rule;
+  }
+
+  static ResolvedExpression proposition(std::size_t variable, std::size_t term) {
+    ResolvedExpression e;
+    e.prop.variable = variable;
+    e.prop.term = term;
+    return e;
+  }
+
+  void check_table(std::size_t block, const std::string& pointer, const RuleTable& table,
+                   std::vector<ResolvedRule>& rules) const {
+    const auto in_field = [&](std::string_view field, const std::string& name,
+                              std::string_view role) {
+      try {
+        return find_variable(name, true, "", role);
+      } catch (const Error& e) {
+        fail(pointer + "/" + std::string(field), e.what());
+      }
+    };
+    const std::size_t rows = in_field("rows", table.rows, "a table's rows name an input variable");
+    const std::size_t columns =
+        in_field("columns", table.columns, "a table's columns name an input variable");
+    if (rows == columns) {
+      fail(pointer + "/columns", "rows and columns are both " + quote(table.columns) +
+                                     "; a table needs two distinct input variables");
+    }
+    std::size_t output = 0;
+    try {
+      output = find_variable(table.output, false, "", "a table's output names an output variable");
+    } catch (const Error& e) {
+      fail(pointer + "/output", e.what());
+    }
+    if (!(table.weight >= 0.0 && table.weight <= 1.0)) {
+      fail(pointer + "/weight",
+           "table weight must be a number in [0, 1], got " + format_number(table.weight));
+    }
+
+    const auto term_at = [&](const std::string& where, std::size_t variable, bool is_input,
+                             const std::string& term) {
+      try {
+        return find_term(variable, is_input, term, "");
+      } catch (const Error& e) {
+        fail(where, e.what());
+      }
+    };
+    std::vector<std::size_t> column_terms;
+    std::unordered_map<std::string, std::size_t> seen_columns;
+    for (std::size_t k = 0; k < table.column_terms.size(); ++k) {
+      const std::string where = index_pointer(pointer, "column_terms", k);
+      const std::string& term = table.column_terms[k];
+      column_terms.push_back(term_at(where, columns, true, term));
+      const auto [it, inserted] = seen_columns.emplace(term, k);
+      if (!inserted) {
+        fail(where, "duplicate column term " + quote(term) + " (also " +
+                        index_pointer(pointer, "column_terms", it->second) + ")");
+      }
+    }
+    if (table.cells.size() != table.row_terms.size()) {
+      fail(pointer + "/cells", count(table.cells.size(), "row") + " of cells for " +
+                                   count(table.row_terms.size(), "row term"));
+    }
+
+    const std::vector<std::string> texts = table.to_rules();
+    std::size_t next_text = 0;
+    std::unordered_map<std::string, std::size_t> seen_rows;
+    for (std::size_t r = 0; r < table.row_terms.size(); ++r) {
+      const std::string& row_term = table.row_terms[r];
+      const std::string where = pointer + "/cells/" + pointer_token(row_term);
+      const std::size_t row = term_at(where, rows, true, row_term);
+      if (!seen_rows.emplace(row_term, r).second) {
+        fail(where, "duplicate row term " + quote(row_term));
+      }
+      const std::vector<std::string>& cells = table.cells[r];
+      if (cells.size() != column_terms.size()) {
+        fail(where,
+             count(cells.size(), "cell") + " for " + count(column_terms.size(), "column term"));
+      }
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        if (cells[c].empty()) continue;
+        const std::size_t term = term_at(where + "/" + std::to_string(c), output, false, cells[c]);
+        ResolvedRule rule;
+        rule.block = block;
+        rule.text = next_text < texts.size() ? texts[next_text] : std::string();
+        ++next_text;
+        rule.antecedent.kind = RuleExpression::Kind::conjunction;
+        rule.antecedent.operands.push_back(proposition(rows, row));
+        rule.antecedent.operands.push_back(proposition(columns, column_terms[c]));
+        rule.consequents.push_back({output, {}, term});
+        rule.weight = table.weight;
+        rules.push_back(std::move(rule));
+      }
+    }
+  }
+
+  void check_block(std::size_t b, std::vector<ResolvedRule>& rules) const {
+    const RuleBlock& block = spec_.rule_blocks[b];
+    const std::string base = index_pointer("", "rule_blocks", b);
+    check_activation(base, block.activation);
+    for (std::size_t r = 0; r < block.rules.size(); ++r) {
+      rules.push_back(resolve_rule(b, index_pointer(base, "rules", r), block.rules[r]));
+    }
+    for (std::size_t t = 0; t < block.tables.size(); ++t) {
+      check_table(b, index_pointer(base, "tables", t), block.tables[t], rules);
+    }
+  }
+
+  const EngineSpec& spec_;
+  std::unordered_map<std::string, VariableIndex> variables_;
+  std::vector<TermIndex> input_terms_;
+  std::vector<TermIndex> output_terms_;
+};
+
+// The names of the outputs a block's rules and tables assign to (rules that
+// do not parse are skipped).
+std::set<std::string> block_targets(const RuleBlock& block) {
+  std::set<std::string> targets;
+  for (const std::string& text : block.rules) {
+    try {
+      for (const Consequent& c : parse_rule(text).consequents) targets.insert(c.variable);
+    } catch (const Error&) {
+      // infer_type describes; validate reports.
+    }
+  }
+  for (const RuleTable& table : block.tables) targets.insert(table.output);
+  return targets;
+}
+
+}  // namespace
+
+void validate(const EngineSpec& spec) { (void)Validator(spec).run(); }
+
+std::string infer_type(const EngineSpec& spec) {
+  std::vector<std::set<std::string>> targets;
+  targets.reserve(spec.rule_blocks.size());
+  for (const RuleBlock& block : spec.rule_blocks) targets.push_back(block_targets(block));
+
+  std::set<std::string> types;
+  for (const OutputVariable& output : spec.outputs) {
+    if (!output.enabled) continue;
+    if (is_integral(output.defuzzifier)) {
+      bool targeted = false;
+      bool all_product = true;
+      for (std::size_t b = 0; b < spec.rule_blocks.size(); ++b) {
+        const RuleBlock& block = spec.rule_blocks[b];
+        if (!block.enabled || targets[b].count(output.name) == 0) continue;
+        targeted = true;
+        all_product = all_product && block.implication == TNorm::algebraic_product;
+      }
+      types.insert(targeted && all_product ? "Larsen" : "Mamdani");
+      continue;
+    }
+    WeightedType type = output.weighted_type;
+    if (type == WeightedType::automatic) {
+      const bool all_tsk = std::all_of(output.terms.begin(), output.terms.end(),
+                                       [](const Term& t) { return is_takagi_sugeno(t.shape); });
+      type = all_tsk ? WeightedType::takagi_sugeno : WeightedType::tsukamoto;
+    }
+    types.insert(type == WeightedType::takagi_sugeno ? "Takagi-Sugeno" : "Tsukamoto");
+  }
+  if (types.empty()) return "unknown";
+  if (types.size() > 1) return "hybrid";
+  return *types.begin();
+}
+
+namespace detail {
+
+std::vector<ResolvedRule> resolve_rules(const EngineSpec& spec) {
+  std::vector<ResolvedRule> all = Validator(spec).run();
+  std::vector<ResolvedRule> enabled;
+  enabled.reserve(all.size());
+  for (ResolvedRule& rule : all) {
+    if (spec.rule_blocks[rule.block].enabled) enabled.push_back(std::move(rule));
+  }
+  return enabled;
+}
+
+}  // namespace detail
+}  // namespace fuzzy

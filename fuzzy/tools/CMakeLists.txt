@@ -1,7 +1,9 @@
+# The `fuzzy` command-line tool (check, eval, explain); links fuzzynav::fuzzy only.
 add_executable(fuzzy_cli fuzzy_cli.cpp)
 set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
 fuzzynav_target_options(fuzzy_cli)
 target_link_libraries(fuzzy_cli PRIVATE fuzzynav::fuzzy)
+target_compile_definitions(fuzzy_cli PRIVATE FUZZYNAV_VERSION="${PROJECT_VERSION}")
 if(FUZZYNAV_INSTALL)
-  install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT fuzzynav_runtime)
 endif()

@@ -1,1 +1,230 @@
-# tests/cli
+# Tests of the `fuzzy` CLI: help and usage errors, `check` on every rules/*.json and on
+# broken files (the located message on stderr), `eval` (arguments and --csv) and
+# `explain` against hand-computed values on tests/cli/data/*.json.
+if(NOT TARGET fuzzy_cli)
+  return()
+endif()
+
+set(data "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(rules "${PROJECT_SOURCE_DIR}/rules")
+
+# fuzzynav_cli_test(<name> ARGS args... [STDIN file] [EXIT status] [STDOUT_REGEX re...]
+#                   [STDERR_REGEX re...] [STDOUT_LINES line...] [STDOUT_FILE file]
+#                   [STDOUT_EMPTY])
+# A ctest case `cli.<name>` running the built CLI through run_cli.cmake. The arguments
+# are written verbatim (bracket arguments) into a case file, so regular expressions need
+# no extra escaping.
+function(fuzzynav_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "STDOUT_EMPTY" "STDIN;EXIT;STDOUT_FILE"
+                        "ARGS;STDOUT_REGEX;STDERR_REGEX;STDOUT_LINES")
+  if(T_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "fuzzynav_cli_test(${name}): unexpected ${T_UNPARSED_ARGUMENTS}")
+  endif()
+  set(content "")
+  foreach(var IN ITEMS ARGS STDOUT_REGEX STDERR_REGEX STDOUT_LINES)
+    string(APPEND content "set(${var}")
+    foreach(item IN LISTS T_${var})
+      string(APPEND content " [==[${item}]==]")
+    endforeach()
+    string(APPEND content ")\n")
+  endforeach()
+  foreach(var IN ITEMS STDIN EXIT STDOUT_FILE)
+    if(DEFINED T_${var})
+      string(APPEND content "set(${var} [==[${T_${var}}]==])\n")
+    endif()
+  endforeach()
+  if(T_STDOUT_EMPTY)
+    string(APPEND content "set(STDOUT_EMPTY TRUE)\n")
+  endif()
+  set(case_file "${CMAKE_CURRENT_BINARY_DIR}/cases/${name}.cmake")
+  file(WRITE "${case_file}" "${content}")
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:fuzzy_cli>" "-DCASE=${case_file}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake")
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# ---------------------------------------------------------------- help and usage
+fuzzynav_cli_test(help ARGS --help STDOUT_REGEX "^usage: fuzzy <command>" "check FILE" "eval FILE"
+                  "explain FILE")
+fuzzynav_cli_test(help_short ARGS -h STDOUT_REGEX "^usage: fuzzy")
+fuzzynav_cli_test(help_command ARGS help STDOUT_REGEX "^usage: fuzzy <command>")
+fuzzynav_cli_test(help_topic ARGS help eval STDOUT_REGEX "^usage: fuzzy eval FILE" "--csv")
+fuzzynav_cli_test(version ARGS --version STDOUT_REGEX "^fuzzy ${PROJECT_VERSION}\n")
+foreach(command IN ITEMS check eval explain)
+  fuzzynav_cli_test(help_${command} ARGS ${command} --help
+                    STDOUT_REGEX "^usage: fuzzy ${command} FILE")
+  # --help wins over everything else, even a broken file.
+  fuzzynav_cli_test(help_${command}_with_file ARGS ${command} "${data}/malformed.json" -h
+                    STDOUT_REGEX "^usage: fuzzy ${command} FILE")
+endforeach()
+fuzzynav_cli_test(no_command EXIT 2 STDERR_REGEX "missing command" "usage: fuzzy" STDOUT_EMPTY)
+fuzzynav_cli_test(unknown_command ARGS frobnicate EXIT 2
+                  STDERR_REGEX "unknown command 'frobnicate'" "usage: fuzzy <command>" STDOUT_EMPTY)
+fuzzynav_cli_test(unknown_help_topic ARGS help frobnicate EXIT 2
+                  STDERR_REGEX "unknown command 'frobnicate'" STDOUT_EMPTY)
+fuzzynav_cli_test(unknown_global_option ARGS --frobnicate EXIT 2
+                  STDERR_REGEX "unknown option '--frobnicate'" STDOUT_EMPTY)
+fuzzynav_cli_test(unknown_check_option ARGS check --bogus "${data}/linear.json" EXIT 2
+                  STDERR_REGEX "unknown option '--bogus'" "usage: fuzzy check FILE" STDOUT_EMPTY)
+fuzzynav_cli_test(csv_is_eval_only ARGS explain "${data}/linear.json" --csv EXIT 2
+                  STDERR_REGEX "unknown option '--csv'" "usage: fuzzy explain" STDOUT_EMPTY)
+fuzzynav_cli_test(check_without_file ARGS check EXIT 2 STDERR_REGEX "check needs a FILE")
+fuzzynav_cli_test(check_two_files ARGS check "${data}/linear.json" "${data}/table.json" EXIT 2
+                  STDERR_REGEX "check takes one FILE")
+fuzzynav_cli_test(eval_without_file ARGS eval EXIT 2 STDERR_REGEX "eval needs a FILE")
+fuzzynav_cli_test(eval_csv_with_values ARGS eval "${data}/linear.json" --csv x=1 EXIT 2
+                  STDERR_REGEX "no name=value arguments")
+fuzzynav_cli_test(eval_threads_without_csv ARGS eval "${data}/linear.json" --threads 2 x=1 y=1
+                  EXIT 2 STDERR_REGEX "--threads only applies with --csv")
+fuzzynav_cli_test(eval_bad_threads ARGS eval "${data}/linear.json" --csv --threads two EXIT 2
+                  STDERR_REGEX "--threads needs a non-negative integer, got 'two'")
+
+# ---------------------------------------------------------------- check
+fuzzynav_cli_test(check_linear ARGS check "${data}/linear.json"
+                  STDOUT_REGEX "name: linear\n" "type: Takagi-Sugeno\n"
+                               "\n  x +\\[0, 10\\] +no +low, high\n"
+                               "\n  y +\\[0, 10\\] +yes +low, high\n"
+                               "\n  s +\\[0, 10\\] +no +weighted-average +maximum +7 +zero, five, ten\n"
+                               "\n  p +\\[-100, 100\\] +no +weighted-average +none +nan +ex, ey1\n"
+                               "\n  sum +3 +minimum +maximum +minimum +general\n"
+                               "\n  first_order +2 "
+                               "OK: 2 inputs, 2 outputs, 5 rules\n")
+fuzzynav_cli_test(check_table ARGS check "${data}/table.json"
+                  STDOUT_REGEX "\n  sum +4 \\(0 written, 4 from 1 table\\) +minimum"
+                               "OK: 2 inputs, 2 outputs, 6 rules\n")
+fuzzynav_cli_test(check_missing_file ARGS check "${data}/no_such_file.json" EXIT 1
+                  STDERR_REGEX "no_such_file.json" STDOUT_EMPTY)
+fuzzynav_cli_test(check_directory ARGS check "${data}" EXIT 1 STDERR_REGEX "data" STDOUT_EMPTY)
+
+# Every rulebase shipped in rules/ is accepted.
+file(GLOB rulebases CONFIGURE_DEPENDS "${rules}/*.json")
+foreach(rulebase IN LISTS rulebases)
+  get_filename_component(file_name "${rulebase}" NAME)
+  get_filename_component(stem "${rulebase}" NAME_WE)
+  if(NOT file_name STREQUAL "rulebase.schema.json")
+    fuzzynav_cli_test(check_rules_${stem} ARGS check "${rulebase}"
+                      STDOUT_REGEX "name: ${stem}\n" "\nOK: [0-9]+ inputs?, ")
+  endif()
+endforeach()
+
+# Broken files: exit 1, nothing on stdout, the file and the JSON pointer (and the rule's
+# line:column) on stderr, with the offending value.
+function(fuzzynav_cli_broken name)
+  fuzzynav_cli_test(broken_${name} ARGS check "${data}/${name}.json" EXIT 1 STDOUT_EMPTY
+                    STDERR_REGEX "${name}\\.json" ${ARGN})
+endfunction()
+fuzzynav_cli_broken(malformed "4:[0-9]+: " "malformed JSON")
+fuzzynav_cli_broken(unknown_shape "/inputs/0/terms/1/shape" "triangel" "triangle")
+fuzzynav_cli_broken(unknown_term_in_rule "/rule_blocks/0/rules/1" "1:9" "medium")
+fuzzynav_cli_broken(unknown_variable_in_rule "/rule_blocks/1/rules/0" "1:4" "'w'")
+fuzzynav_cli_broken(rule_syntax "/rule_blocks/0/rules/0" "1:6")
+fuzzynav_cli_broken(inverted_range "/inputs/1/range" "10")
+fuzzynav_cli_broken(bad_param_order "/inputs/0/terms/0/params" "5, 2, 7")
+fuzzynav_cli_broken(bad_param_count "/inputs/0/terms/0/params" "triangle")
+fuzzynav_cli_broken(duplicate_input "/inputs/1" "'x'")
+fuzzynav_cli_broken(duplicate_term "/outputs/0/terms/2" "'zero'")
+fuzzynav_cli_broken(unknown_defuzzifier "/outputs/0/defuzzifier" "centroyd" "centroid")
+fuzzynav_cli_broken(unknown_norm "/rule_blocks/0/and" "minimun" "minimum")
+fuzzynav_cli_broken(table_size "/rule_blocks/0/tables/0/cells" "high")
+# Broken files fail the same way for eval and explain.
+fuzzynav_cli_test(eval_broken ARGS eval "${data}/unknown_shape.json" x=1 EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "/inputs/0/terms/1/shape")
+fuzzynav_cli_test(explain_broken ARGS explain "${data}/malformed.json" x=1 EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "malformed\\.json")
+
+# ---------------------------------------------------------------- eval
+# low(v) = 1 - v/10, high(v) = v/10; s = weighted average of 0, 5, 10 with strengths
+# min(lx, ly), max(min(hx, ly), min(lx, hy)), min(hx, hy); p = (lx x + hx (y + 1)) / (lx + hx).
+# x = 2.5, y = 5: strengths 0.5, 0.5, 0.25 -> s = 5 / 1.25 = 4; p = 1.875 + 1.5 = 3.375.
+fuzzynav_cli_test(eval_linear ARGS eval "${data}/linear.json" x=2.5 y=5
+                  STDOUT_FILE "${data}/eval_linear.expected")
+fuzzynav_cli_test(eval_table ARGS eval "${data}/table.json" y=5 x=2.5
+                  STDOUT_FILE "${data}/eval_linear.expected")
+# y = 12 is clamped to 10 (lock_range): strengths 0, 0.75, 0.25 -> s = 6.25;
+# p = 0.75 * 2.5 + 0.25 * 11 = 4.625.
+fuzzynav_cli_test(eval_lock_range ARGS eval "${data}/linear.json" x=2.5 y=12
+                  STDOUT_LINES "s=6.25" "p=4.625")
+# A NaN input fires nothing: s takes its default 7, p (no default) is nan.
+fuzzynav_cli_test(eval_nan ARGS eval "${data}/linear.json" x=nan y=5 STDOUT_LINES "s=7" "p=nan")
+fuzzynav_cli_test(eval_inf ARGS eval "${data}/linear.json" x=inf y=-inf
+                  STDOUT_REGEX "^s=[^\n]+\np=[^\n]+\n$")
+fuzzynav_cli_test(eval_signs ARGS eval "${data}/linear.json" x=+2.5e0 y=5.000
+                  STDOUT_FILE "${data}/eval_linear.expected")
+fuzzynav_cli_test(eval_missing_input ARGS eval "${data}/linear.json" x=1 EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "missing input 'y'")
+fuzzynav_cli_test(eval_missing_inputs ARGS eval "${data}/linear.json" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "missing inputs 'x', 'y'")
+fuzzynav_cli_test(eval_unknown_input ARGS eval "${data}/linear.json" x=1 y=2 z=3 EXIT 1
+                  STDOUT_EMPTY STDERR_REGEX "unknown input 'z' \\(inputs: x, y\\)")
+fuzzynav_cli_test(eval_output_as_input ARGS eval "${data}/linear.json" x=1 y=2 s=3 EXIT 1
+                  STDOUT_EMPTY STDERR_REGEX "unknown input 's'")
+fuzzynav_cli_test(eval_twice ARGS eval "${data}/linear.json" x=1 y=2 x=3 EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "input 'x' given more than once")
+foreach(bad IN ITEMS abc 1.5x "" 1,5 --1 0x10 1e999)
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  string(REPLACE "." "\\." bad_re "${bad}")
+  fuzzynav_cli_test(eval_bad_number_${id} ARGS eval "${data}/linear.json" x=1 "y=${bad}" EXIT 1
+                    STDOUT_EMPTY STDERR_REGEX "input 'y': not a number: '${bad_re}'")
+endforeach()
+fuzzynav_cli_test(eval_malformed_argument ARGS eval "${data}/linear.json" x=1 y EXIT 1
+                  STDOUT_EMPTY STDERR_REGEX "malformed argument 'y': expected name=value")
+
+# ---------------------------------------------------------------- eval --csv
+fuzzynav_cli_test(csv_simple ARGS eval "${data}/linear.json" --csv STDIN "${data}/simple.csv"
+                  STDOUT_FILE "${data}/simple.expected.csv")
+fuzzynav_cli_test(csv_threads ARGS eval "${data}/table.json" --csv --threads=2
+                  STDIN "${data}/simple.csv" STDOUT_FILE "${data}/simple.expected.csv")
+fuzzynav_cli_test(csv_header_only ARGS eval "${data}/linear.json" --csv
+                  STDIN "${data}/header_only.csv" STDOUT_LINES "x,y,s,p")
+fuzzynav_cli_test(csv_empty ARGS eval "${data}/linear.json" --csv STDIN "${data}/empty.csv"
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "stdin: no header line")
+fuzzynav_cli_test(csv_extra_column ARGS eval "${data}/linear.json" --csv
+                  STDIN "${data}/extra_column.csv" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "stdin:1: unknown columns 'z', 'w'")
+fuzzynav_cli_test(csv_missing_column ARGS eval "${data}/linear.json" --csv
+                  STDIN "${data}/missing_column.csv" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "stdin:1: missing input 'y'")
+fuzzynav_cli_test(csv_bad_number ARGS eval "${data}/linear.json" --csv
+                  STDIN "${data}/bad_number.csv" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "stdin:3: column 'x': not a number: 'abc'")
+fuzzynav_cli_test(csv_short_row ARGS eval "${data}/linear.json" --csv
+                  STDIN "${data}/short_row.csv" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "stdin:3: expected 2 fields, got 1")
+# Random rows (fixed seed) against the formulas above, computed in Python, to 1e-9.
+if(Python3_Interpreter_FOUND)
+  foreach(file IN ITEMS linear table)
+    add_test(NAME cli.csv_independent_${file}
+             COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_csv.py"
+                     "$<TARGET_FILE:fuzzy_cli>" "${data}/${file}.json")
+    set_tests_properties(cli.csv_independent_${file} PROPERTIES LABELS cli)
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------- explain
+fuzzynav_cli_test(explain_linear ARGS explain "${data}/linear.json" x=2.5 y=12
+                  STDOUT_REGEX "^linear \\(Takagi-Sugeno\\)\n"
+                               "\n  x +2\\.5 +low +0\\.75\n +high +0\\.25\n"
+                               "\n  y +10 \\(given 12\\) +low +0\n +high +1\n"
+                               "\n  1 +sum +0 +[a-z]+ +if x is low and y is low then s is zero\n"
+                               "\n  3 +sum +0\\.75 +yes +if x is high and y is low or x is low and y is high then s is five\n"
+                               "\n  5 +first_order +0\\.25 +yes +if x is high then p is ey1\n"
+                               "\n  s +6\\.25 +"
+                               "\n  p +4\\.625 +"
+                               "\n +five +0\\.75\n")
+fuzzynav_cli_test(explain_nan ARGS explain "${data}/linear.json" x=nan y=1
+                  STDOUT_REGEX "\n  x +nan +low +nan\n" "\n  s +7 +\\(no rule activated\\)\n"
+                               "\n  p +nan +\\(no rule activated\\)\n")
+fuzzynav_cli_test(explain_missing_input ARGS explain "${data}/linear.json" y=1 EXIT 1
+                  STDOUT_EMPTY STDERR_REGEX "missing input 'x'")
+
+# ---------------------------------------------------------------- the shipped rulebases
+if(EXISTS "${rules}/tipper.json")
+  fuzzynav_cli_test(eval_tipper ARGS eval "${rules}/tipper.json" service=3 food=8
+                    STDOUT_REGEX "^tip=[0-9.e+-]+\ntip_tsk=[0-9.e+-]+\n$")
+  fuzzynav_cli_test(explain_tipper ARGS explain "${rules}/tipper.json" service=3 food=8
+                    STDOUT_REGEX "\n  service +3 +poor +0\\.8\n" "if service is good then tip is average")
+  fuzzynav_cli_test(csv_tipper ARGS eval "${rules}/tipper.json" --csv
+                    STDIN "${data}/tipper.csv"
+                    STDOUT_REGEX "^service,food,tip,tip_tsk\n3,8,[^\n]+\n10,0,[^\n]+\n$")
+endif()

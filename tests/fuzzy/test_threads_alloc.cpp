@@ -1,1 +1,259 @@
+// One Engine shared by many threads gives exactly the serial results, and
+// evaluation performs no heap allocation (counted with a replaced operator new).
+
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <thread>
+
+#include <fuzzy/engine.hpp>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Counting replacements of the global allocation functions.
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using fuzzy::Defuzzifier;
+using fuzzy::Shape;
+using fuzzy::Term;
+
+// Two inputs, three outputs covering the exact, quadrature and weighted paths.
+fuzzy::EngineSpec mixed_spec() {
+  fuzzy::EngineSpec s;
+  s.name = "mixed";
+  for (const char* name : {"a", "b"}) {
+    fuzzy::InputVariable in;
+    in.name = name;
+    in.min = 0;
+    in.max = 10;
+    in.terms = {Term{"lo", Shape::trapezoid, {0, 0, 2, 6}, 1.0},
+                Term{"mid", Shape::gaussian, {5, 1.5}, 1.0},
+                Term{"hi", Shape::sigmoid, {7, 2}, 1.0}};
+    s.inputs.push_back(in);
+  }
+  fuzzy::OutputVariable exact;
+  exact.name = "exact";
+  exact.min = 0;
+  exact.max = 30;
+  exact.terms = {Term{"small", Shape::triangle, {0, 5, 10}, 1.0},
+                 Term{"medium", Shape::trapezoid, {8, 12, 16, 22}, 1.0},
+                 Term{"large", Shape::triangle, {18, 25, 30}, 0.8}};
+  fuzzy::OutputVariable smooth = exact;
+  smooth.name = "smooth";
+  smooth.defuzzifier = Defuzzifier::bisector;
+  smooth.terms[1] = Term{"medium", Shape::bell, {15, 4, 2}, 1.0};
+  fuzzy::OutputVariable tsk;
+  tsk.name = "tsk";
+  tsk.min = -100;
+  tsk.max = 100;
+  tsk.defuzzifier = Defuzzifier::weighted_average;
+  tsk.aggregation.reset();
+  tsk.terms = {Term{"small", Shape::linear, {1, 2, 0}, 1.0},
+               Term{"medium", Shape::constant, {15}, 1.0},
+               Term{"large", Shape::linear, {-1, 3, 5}, 1.0}};
+  s.outputs = {exact, smooth, tsk};
+  fuzzy::RuleBlock b;
+  b.name = "rules";
+  for (const char* a : {"lo", "mid", "hi"}) {
+    for (const char* bb : {"lo", "mid", "hi"}) {
+      const std::string out = std::string(a) == "lo"    ? "small"
+                              : std::string(a) == "mid" ? "medium"
+                                                        : "large";
+      b.rules.push_back(std::string("if a is ") + a + " and b is " + bb + " then exact is " + out +
+                        " and smooth is " + out + " and tsk is " + out);
+    }
+  }
+  s.rule_blocks = {b};
+  return s;
+}
+
+// A large engine whose scratch does not fit the stack buffer: 4 inputs x 9
+// terms, 6561 rules.
+fuzzy::EngineSpec large_spec() {
+  fuzzy::EngineSpec s;
+  s.name = "large";
+  const int n_in = 4, n_terms = 9;
+  for (int i = 0; i < n_in; ++i) {
+    fuzzy::InputVariable in;
+    in.name = "x" + std::to_string(i);
+    in.min = 0;
+    in.max = 1;
+    for (int t = 0; t < n_terms; ++t) {
+      const double c = t / double(n_terms - 1), w = 1.0 / (n_terms - 1);
+      in.terms.push_back(Term{"t" + std::to_string(t), Shape::triangle, {c - w, c, c + w}, 1.0});
+    }
+    s.inputs.push_back(in);
+  }
+  fuzzy::OutputVariable out;
+  out.name = "y";
+  out.min = 0;
+  out.max = 1;
+  for (int t = 0; t < n_terms; ++t) {
+    const double c = t / double(n_terms - 1), w = 1.0 / (n_terms - 1);
+    out.terms.push_back(Term{"t" + std::to_string(t), Shape::triangle, {c - w, c, c + w}, 1.0});
+  }
+  s.outputs = {out};
+  fuzzy::RuleBlock b;
+  for (int r = 0; r < 6561; ++r) {
+    int k = r, sum = 0;
+    std::string rule = "if ";
+    for (int i = 0; i < n_in; ++i) {
+      const int t = k % n_terms;
+      k /= n_terms;
+      sum += t;
+      rule += (i ? " and x" : "x") + std::to_string(i) + " is t" + std::to_string(t);
+    }
+    rule += " then y is t" + std::to_string(sum / n_in);
+    b.rules.push_back(rule);
+  }
+  s.rule_blocks = {b};
+  return s;
+}
+
+Eigen::MatrixXd random_inputs(std::size_t rows, std::size_t cols, double lo, double hi) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(lo, hi);
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) m(i, j) = u(rng);
+  }
+  return m;
+}
+
+long allocations_during(const std::function<void()>& f) {
+  const long before = g_allocations.load();
+  f();
+  return g_allocations.load() - before;
+}
+
+TEST(Allocation, EvaluateDoesNotAllocate) {
+  const fuzzy::Engine e(mixed_spec());
+  const Eigen::MatrixXd in = random_inputs(2000, 2, -1, 11);
+  double x[2];
+  double y[3];
+  y[0] = 0;
+  const long n = allocations_during([&] {
+    for (Eigen::Index i = 0; i < in.rows(); ++i) {
+      x[0] = in(i, 0);
+      x[1] = in(i, 1);
+      e.evaluate(std::span<const double>(x, 2), std::span<double>(y, 3));
+    }
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(std::isfinite(y[0]));
+}
+
+TEST(Allocation, LargeEngineAllocatesOnlyOnAThreadsFirstCall) {
+  const fuzzy::Engine e(large_spec());
+  double x[4] = {0.3, 0.5, 0.7, 0.1};
+  double y[1];
+  e.evaluate(std::span<const double>(x, 4), std::span<double>(y, 1));  // warms the thread buffer
+  const long n = allocations_during([&] {
+    for (int i = 0; i < 50; ++i) {
+      x[0] = i / 50.0;
+      e.evaluate(std::span<const double>(x, 4), std::span<double>(y, 1));
+    }
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(std::isfinite(y[0]));
+}
+
+TEST(Threads, ManyThreadsOnOneEngineMatchSerialResultsExactly) {
+  const fuzzy::Engine e(mixed_spec());
+  // A prime row count: every multiplier below visits every row once.
+  const Eigen::MatrixXd in = random_inputs(1009, 2, -1, 11);
+  Eigen::MatrixXd serial(in.rows(), 3);
+  for (Eigen::Index i = 0; i < in.rows(); ++i) {
+    const double x[2] = {in(i, 0), in(i, 1)};
+    double y[3];
+    e.evaluate(std::span<const double>(x, 2), std::span<double>(y, 3));
+    for (int k = 0; k < 3; ++k) serial(i, k) = y[k];
+  }
+  constexpr int n_threads = 8;
+  std::vector<Eigen::MatrixXd> results(n_threads, Eigen::MatrixXd(in.rows(), 3));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < n_threads; ++t) {
+    threads.emplace_back([&, t] {
+      // Each thread walks the rows in its own order to interleave differently.
+      for (Eigen::Index k = 0; k < in.rows(); ++k) {
+        const Eigen::Index i = (k * (2 * t + 1)) % in.rows();
+        const double x[2] = {in(i, 0), in(i, 1)};
+        double y[3];
+        e.evaluate(std::span<const double>(x, 2), std::span<double>(y, 3));
+        for (int c = 0; c < 3; ++c) results[t](i, c) = y[c];
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < n_threads; ++t) {
+    for (Eigen::Index i = 0; i < in.rows(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        // Bitwise equality (NaN compares by isnan).
+        const double a = results[t](i, c), b = serial(i, c);
+        ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << t << " " << i << " " << c;
+      }
+    }
+  }
+  // The batch API at 1, 2 and 4 threads gives the same.
+  for (unsigned threads_n : {1u, 2u, 4u}) {
+    const Eigen::MatrixXd batch = e.evaluate_batch(in, threads_n);
+    for (Eigen::Index i = 0; i < in.rows(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        const double a = batch(i, c), b = serial(i, c);
+        ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)));
+      }
+    }
+  }
+}
+
+TEST(Threads, LargeEngineSharedAcrossThreads) {
+  const fuzzy::Engine e(large_spec());
+  const Eigen::MatrixXd in = random_inputs(300, 4, 0, 1);
+  const Eigen::MatrixXd one = e.evaluate_batch(in, 1);
+  const Eigen::MatrixXd four = e.evaluate_batch(in, 4);
+  EXPECT_TRUE(one == four);
+}
+
+TEST(Hostile, NaNInfAndOutOfRangeInputsNeverCrash) {
+  const fuzzy::Engine e(mixed_spec());
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double values[] = {nan, inf, -inf, 1e308, -1e308, 5e-324, -5e-324, 0.0, -0.0, 1e6};
+  for (double a : values) {
+    for (double b : values) {
+      const double x[2] = {a, b};
+      double y[3];
+      e.evaluate(std::span<const double>(x, 2), std::span<double>(y, 3));
+      // The integral outputs give a number inside their range or the NaN
+      // default; the linear Takagi-Sugeno output may legitimately overflow.
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_TRUE(std::isnan(y[k]) || (y[k] >= 0.0 && y[k] <= 30.0)) << a << " " << b;
+      }
+      if (std::isnan(a) && std::isnan(b)) {
+        EXPECT_TRUE(std::isnan(y[0]) && std::isnan(y[1]) && std::isnan(y[2]));
+      }
+    }
+  }
+}
+
+}  // namespace

@@ -32,7 +32,7 @@ struct Proposition {
 struct RuleExpression {
   enum class Kind { proposition, conjunction, disjunction };
   Kind kind = Kind::proposition;
-  Proposition proposition;              ///< when kind == proposition
+  Proposition proposition;               ///< when kind == proposition
   std::vector<RuleExpression> operands;  ///< two, when kind != proposition
 };
 

@@ -1,0 +1,154 @@
+#pragma once
+
+// The compiled form of an Engine and the pieces of its evaluation.
+// Internal to the library: layouts may change at any time.
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fuzzy/engine.hpp>
+
+#include "compiled_term.hpp"
+
+namespace fuzzy::detail {
+
+/// A vertex of a piecewise-linear membership function.
+struct Vertex {
+  double x;
+  double y;
+};
+
+/// One instruction of a rule antecedent compiled to postfix form.
+struct RuleOp {
+  enum Code : std::uint8_t { proposition, conjunction, disjunction };
+  Code code = proposition;
+  std::uint8_t hedge_count = 0;
+  /// Global index of the input term (into Impl::input_terms), or k_any.
+  std::uint32_t membership = 0;
+  /// Offset of the hedges in Impl::hedges (applied from the last to the first).
+  std::uint32_t hedge_offset = 0;
+};
+inline constexpr std::uint32_t k_any = 0xffffffffu;
+
+struct CompiledConsequent {
+  std::uint32_t output = 0;
+  std::uint32_t term = 0;  ///< global index into Impl::output_terms
+  std::uint32_t hedge_offset = 0;
+  std::uint8_t hedge_count = 0;
+};
+
+struct CompiledRule {
+  std::uint32_t block = 0;
+  std::uint32_t op_begin = 0, op_end = 0;
+  std::uint32_t consequent_begin = 0, consequent_end = 0;
+  std::uint32_t input_begin = 0, input_end = 0;  ///< inputs mentioned (Impl::rule_inputs)
+  double weight = 1.0;
+};
+
+struct CompiledBlock {
+  TNorm conjunction = TNorm::minimum;
+  SNorm disjunction = SNorm::maximum;
+  TNorm implication = TNorm::minimum;
+  Activation activation;
+  std::uint32_t rule_begin = 0, rule_end = 0;
+};
+
+struct CompiledInput {
+  double min = 0.0, max = 1.0;
+  bool lock_range = false;
+  std::uint32_t term_begin = 0, term_end = 0;  ///< into Impl::input_terms
+};
+
+struct CompiledOutput {
+  double min = 0.0, max = 1.0;
+  bool enabled = true;
+  bool lock_range = false;
+  bool has_aggregation = true;
+  SNorm aggregation = SNorm::maximum;
+  Defuzzifier defuzzifier = Defuzzifier::centroid;
+  int resolution = 0;             ///< 0: exact
+  bool piecewise_linear = false;  ///< the exact breakpoint method applies
+  double default_value = 0.0;
+  std::uint32_t term_begin = 0, term_end = 0;  ///< into Impl::output_terms
+  std::uint32_t act_offset = 0;                ///< start of this output's activations in scratch
+  std::uint32_t act_capacity = 0;              ///< consequents that can target this output
+};
+
+/// One activated term of an output: the term, the degree it fired with
+/// (after consequent hedges), and the implication of its rule block.
+struct Activated {
+  double degree = 0.0;
+  std::uint32_t term = 0;
+  TNorm implication = TNorm::minimum;
+};
+
+/// Scratch memory of one evaluation, carved from a caller-provided buffer.
+struct Scratch {
+  double* values = nullptr;       ///< clamped inputs
+  double* memberships = nullptr;  ///< [input term]
+  double* strengths = nullptr;    ///< [rule]
+  double* activations = nullptr;  ///< [rule], 0 when not activated
+  double* breakpoints = nullptr;  ///< piecewise-linear sweep
+  double* line_left = nullptr;    ///< piecewise-linear sweep, per activation
+  double* line_right = nullptr;
+  Activated* activated = nullptr;  ///< per output at CompiledOutput::act_offset
+  std::uint32_t* cursors = nullptr;
+  std::uint32_t* counts = nullptr;  ///< activations per output
+  std::int32_t* slots = nullptr;    ///< [output term] merge slots
+};
+
+}  // namespace fuzzy::detail
+
+namespace fuzzy {
+
+struct Engine::Impl {
+  EngineSpec spec;
+  std::string type;
+
+  std::vector<double> pool;  ///< term parameters that do not fit in CompiledTerm
+  std::vector<detail::CompiledInput> inputs;
+  std::vector<detail::CompiledTerm> input_terms;
+  std::vector<detail::CompiledOutput> outputs;
+  std::vector<detail::CompiledTerm> output_terms;
+  std::vector<std::uint8_t> output_term_tsukamoto;  ///< weighted: invert (1) or read value (0)
+  std::vector<std::uint32_t> poly_begin, poly_end;  ///< [output term] into vertices
+  std::vector<detail::Vertex> vertices;
+  std::vector<detail::CompiledBlock> blocks;
+  std::vector<detail::CompiledRule> rules;
+  std::vector<std::string> rule_texts;
+  std::vector<detail::RuleOp> ops;
+  std::vector<detail::CompiledConsequent> consequents;
+  std::vector<Hedge> hedges;
+  std::vector<std::uint32_t> rule_inputs;
+  std::size_t max_stack = 1;
+
+  // Scratch sizes, in elements.
+  std::size_t n_activated = 0;
+  std::size_t n_breakpoints = 0;
+  std::size_t n_sweep = 0;
+  std::size_t scratch_bytes = 0;
+
+  /// Lays the scratch arrays out in `buffer` (scratch_bytes long, 64-aligned).
+  detail::Scratch carve(std::byte* buffer) const noexcept;
+};
+
+namespace detail {
+
+/// Evaluates `inputs` into `outputs` using scratch `s`; the activations of
+/// each output stay in `s` for explain().
+void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s) noexcept;
+
+/// The aggregated membership of output `o` at x, given its activations.
+double aggregated_membership(const Engine::Impl& im, std::size_t o, std::span<const Activated> acts,
+                             const double* inputs, double x) noexcept;
+
+/// Crisp value of output `o` from its activations (NaN when the set is empty
+/// or has no area; the caller applies the default).
+double defuzzify(const Engine::Impl& im, std::size_t o, std::span<const Activated> acts,
+                 const double* inputs, Scratch& s) noexcept;
+
+}  // namespace detail
+}  // namespace fuzzy
