@@ -4,6 +4,11 @@ function(fuzzynav_target_options target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                              -Wno-sign-conversion)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      # GCC 12 at -O3 reports std::string copies as overlapping memcpy
+      # (GCC bug 105329, a false positive); do not let it break -Werror builds.
+      target_compile_options(${target} PRIVATE -Wno-restrict)
+    endif()
     if(FUZZYNAV_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()

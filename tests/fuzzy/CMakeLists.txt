@@ -10,3 +10,8 @@ fuzzynav_add_test(test_defuzzify test_defuzzify.cpp LIBS ${libs})
 fuzzynav_add_test(test_tipper_golden test_tipper_golden.cpp LIBS ${libs})
 # Replaces the global operator new to count allocations: its own executable.
 fuzzynav_add_test(test_threads_alloc test_threads_alloc.cpp LIBS ${libs} Threads::Threads)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # The replaced operator delete calls free() on memory from the replaced
+  # operator new (malloc); GCC sees only the new/free pair once inlined.
+  target_compile_options(test_threads_alloc PRIVATE -Wno-mismatched-new-delete)
+endif()

@@ -175,10 +175,19 @@ TEST_P(SNormLaws, MonotoneInEachArgument) {
   }
 }
 
-TEST_P(SNormLaws, OneIsAbsorbing) {
-  if (GetParam() == SNorm::unbounded_sum) {
-    GTEST_SKIP() << "unbounded-sum is a + b by design: S(a, 1) = 1 + a, 1 does not absorb";
+// The s-norms bounded by 1: all but unbounded-sum, which is a + b by design
+// (S(a, 1) = 1 + a: 1 does not absorb).
+class BoundedSNormLaws : public SNormLaws {};
+
+std::vector<SNorm> bounded_snorms() {
+  std::vector<SNorm> v;
+  for (SNorm s : fuzzy::all_snorms()) {
+    if (s != SNorm::unbounded_sum) v.push_back(s);
   }
+  return v;
+}
+
+TEST_P(BoundedSNormLaws, OneIsAbsorbing) {
   for (double a : d_) {
     EXPECT_NEAR(s(a, 1.0), 1.0, k_ulps) << a;
     EXPECT_NEAR(s(1.0, a), 1.0, k_ulps) << a;
@@ -205,6 +214,10 @@ TEST_P(SNormLaws, NameRoundTrip) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, SNormLaws, ::testing::ValuesIn(fuzzy::all_snorms()),
+                         [](const auto& param_info) {
+                           return test_name(fuzzy::to_string(param_info.param));
+                         });
+INSTANTIATE_TEST_SUITE_P(Bounded, BoundedSNormLaws, ::testing::ValuesIn(bounded_snorms()),
                          [](const auto& param_info) {
                            return test_name(fuzzy::to_string(param_info.param));
                          });

@@ -163,8 +163,23 @@ class EveryShape : public ::testing::TestWithParam<Shape> {
   const std::vector<double> inputs_ = {0.3, -1.7};
 };
 
-TEST_P(EveryShape, MembershipWithinZeroAndHeight) {
-  if (takagi_sugeno()) GTEST_SKIP() << "constant and linear give values, not degrees";
+// Each law runs on the shapes it is about (instantiated below).
+std::vector<Shape> shapes_where(bool (*keep)(Shape)) {
+  std::vector<Shape> v;
+  for (Shape s : fuzzy::all_shapes()) {
+    if (keep(s)) v.push_back(s);
+  }
+  return v;
+}
+bool gives_degrees(Shape s) { return !fuzzy::is_takagi_sugeno(s); }
+
+// Shapes whose membership is a degree of x (constant and linear give values).
+class DegreeShape : public EveryShape {};
+// Piecewise-linear shapes (polyline) and monotonic ones (Tsukamoto).
+class PiecewiseLinearShape : public EveryShape {};
+class MonotonicShape : public EveryShape {};
+
+TEST_P(DegreeShape, MembershipWithinZeroAndHeight) {
   for (double h : k_heights) {
     for (int k = 0; k < 150; ++k) {
       const Term t = make(shape(), random_params(shape(), rng_), h);
@@ -190,8 +205,7 @@ TEST_P(EveryShape, NanGivesNan) {
   }
 }
 
-TEST_P(EveryShape, InfinityGivesTheFiniteLimit) {
-  if (takagi_sugeno()) GTEST_SKIP() << "constant and linear do not depend on x";
+TEST_P(DegreeShape, InfinityGivesTheFiniteLimit) {
   for (double h : k_heights) {
     for (int k = 0; k < 100; ++k) {
       const Term t = make(shape(), random_params(shape(), rng_), h);
@@ -286,8 +300,7 @@ std::optional<double> interpolate(const Polyline& v, double x) {
   return std::nullopt;
 }
 
-TEST_P(EveryShape, PolylineReproducesMembership) {
-  if (!fuzzy::is_piecewise_linear(shape())) GTEST_SKIP() << "not piecewise linear";
+TEST_P(PiecewiseLinearShape, PolylineReproducesMembership) {
   std::uniform_real_distribution<double> lo(-15.0, 5.0);
   std::uniform_real_distribution<double> width(0.5, 25.0);
   for (double h : k_heights) {
@@ -328,8 +341,7 @@ TEST_P(EveryShape, PolylineReproducesMembership) {
   }
 }
 
-TEST_P(EveryShape, TsukamotoInvertsMonotonicShapes) {
-  if (!fuzzy::is_monotonic(shape())) GTEST_SKIP() << "not monotonic";
+TEST_P(MonotonicShape, TsukamotoInvertsMonotonicShapes) {
   std::uniform_real_distribution<double> lo(-15.0, 5.0);
   std::uniform_real_distribution<double> width(0.5, 25.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -373,6 +385,14 @@ TEST_P(EveryShape, TsukamotoInvertsMonotonicShapes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, EveryShape, ::testing::ValuesIn(fuzzy::all_shapes()),
+                         [](const auto& param_info) { return test_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(All, DegreeShape, ::testing::ValuesIn(shapes_where(gives_degrees)),
+                         [](const auto& param_info) { return test_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(All, PiecewiseLinearShape,
+                         ::testing::ValuesIn(shapes_where(fuzzy::is_piecewise_linear)),
+                         [](const auto& param_info) { return test_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(All, MonotonicShape,
+                         ::testing::ValuesIn(shapes_where(fuzzy::is_monotonic)),
                          [](const auto& param_info) { return test_name(param_info.param); });
 
 // ---------------------------------------------- special points, by hand
