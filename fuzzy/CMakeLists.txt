@@ -8,6 +8,7 @@ add_library(fuzzynav_fuzzy
   src/norm.cpp
   src/rule.cpp
   src/rule_parser.cpp
+  src/suggest.cpp
   src/term.cpp
   src/variable.cpp
 )

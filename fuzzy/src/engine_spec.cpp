@@ -22,6 +22,7 @@
 #include <fuzzy/variable.hpp>
 
 #include "resolved.hpp"
+#include "suggest.hpp"
 
 namespace fuzzy {
 namespace {
@@ -100,49 +101,13 @@ std::string name_list(const Range& items, Name name_of) {
   return n == 0 ? std::string("none") : out;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
-}
-
-// Levenshtein distance, case-insensitive, giving up beyond `limit`.
-std::size_t edit_distance(std::string_view a_in, std::string_view b_in, std::size_t limit) {
-  const std::string a = lower(a_in);
-  const std::string b = lower(b_in);
-  const std::size_t gap = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
-  if (gap > limit) return limit + 1;
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// "; did you mean 'x'?" for the closest candidate within a small distance.
+// "; did you mean 'x'?" for the closest of the items' names.
 template <typename Range, typename Name>
 std::string suggestion(std::string_view wrong, const Range& items, Name name_of) {
-  const std::size_t limit = wrong.size() <= 3 ? 1 : 2;
-  std::size_t best = limit + 1;
-  std::string best_name;
-  for (const auto& item : items) {
-    const std::string candidate = name_of(item);
-    const std::size_t d = edit_distance(wrong, candidate, limit);
-    if (d < best) {
-      best = d;
-      best_name = candidate;
-    }
-  }
-  return best <= limit ? "; did you mean " + quote(best_name) + "?" : std::string();
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(name_of(item));
+  const std::vector<std::string_view> views(names.begin(), names.end());
+  return detail::did_you_mean(wrong, views);
 }
 
 // "1 cell", "5 cells".

@@ -38,6 +38,8 @@
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
 
+#include "suggest.hpp"
+
 namespace fuzzy::detail {
 namespace {
 
@@ -233,39 +235,11 @@ std::string join(Keys names) {
   return out;
 }
 
-/// Levenshtein distance between two short names.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 /// "; did you mean 'x'?" when one candidate is within a typo's distance of `wrong`.
 template <typename Names>
 std::string suggestion(std::string_view wrong, const Names& candidates) {
-  constexpr std::size_t k_max_name = 64;  // no suggestion for absurdly long input
-  if (wrong.size() > k_max_name) return {};
-  const std::size_t limit = wrong.size() <= 3 ? 1 : 2;
-  std::size_t best = limit + 1;
-  std::string best_name;
-  for (const auto& candidate : candidates) {
-    const std::string name(candidate);
-    const std::size_t d = edit_distance(wrong, name);
-    if (d < best) {
-      best = d;
-      best_name = name;
-    }
-  }
-  return best <= limit ? "; did you mean '" + best_name + "'?" : std::string();
+  const std::vector<std::string_view> views(std::begin(candidates), std::end(candidates));
+  return detail::did_you_mean(wrong, views);
 }
 
 // ---------------------------------------------------------------------------
