@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   try {
     // 1. From a JSON rulebase: load (validated), compile once, evaluate many times.
     const fuzzy::Engine tipper(fuzzy::load_json(path));
-    const std::vector<double> tip = tipper.evaluate(std::vector<double>{3.0, 8.0});  // service, food
+    const std::vector<double> tip =
+        tipper.evaluate(std::vector<double>{3.0, 8.0});  // service, food
     std::printf("service=3 food=8 -> tip=%.6f tip_tsk=%.6f\n", tip[0], tip[1]);
 
     // 2. Built in code: one input, one Mamdani output, two rules.
