@@ -9,6 +9,7 @@ else()
 endif()
 
 option(FUZZYNAV_BUILD_TESTS "Build the tests" ${FUZZYNAV_MASTER_PROJECT})
+option(FUZZYNAV_BUILD_UAV "Build the UAV application (fuzzynav::uav)" ON)
 option(FUZZYNAV_BUILD_TOOLS "Build the command-line tools" ${FUZZYNAV_MASTER_PROJECT})
 option(FUZZYNAV_BUILD_EXAMPLES "Build the C++ examples" ${FUZZYNAV_MASTER_PROJECT})
 option(FUZZYNAV_INSTALL "Generate the install target" ${FUZZYNAV_MASTER_PROJECT})
@@ -28,6 +29,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(fuzzy)
+if(FUZZYNAV_BUILD_UAV)
+  add_subdirectory(uav)
+endif()
 
 if(FUZZYNAV_BUILD_EXAMPLES)
   add_subdirectory(examples)

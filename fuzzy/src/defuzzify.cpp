@@ -350,8 +350,37 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
   const double dx = (hi - lo) / n;
   constexpr double tol = 1e-9;
   double ymax = -1.0;
-  for (int i = 0; i <= n; ++i) ymax = std::max(ymax, f(lo + i * dx));
+  int best = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double y = f(lo + i * dx);
+    if (y > ymax) {
+      ymax = y;
+      best = i;
+    }
+  }
   if (!(ymax > 0.0)) return k_nan;
+  {
+    // Golden-section search for the peak between the best sample's neighbours.
+    double a = lo + std::max(best - 1, 0) * dx, b = lo + std::min(best + 1, n) * dx;
+    constexpr double g = 0.6180339887498949;
+    double c = b - g * (b - a), e = a + g * (b - a), fc = f(c), fe = f(e);
+    for (int it = 0; it < 80 && b - a > 1e-15 * std::max(1.0, std::abs(a)); ++it) {
+      if (fc >= fe) {
+        b = e;
+        e = c;
+        fe = fc;
+        c = b - g * (b - a);
+        fc = f(c);
+      } else {
+        a = c;
+        c = e;
+        fc = fe;
+        e = a + g * (b - a);
+        fe = f(e);
+      }
+    }
+    ymax = std::max({ymax, fc, fe});
+  }
   const auto high = [&](double x) { return f(x) >= ymax - tol; };
   int first = -1, last = -1, first_end = -1;
   bool in_first = false;
@@ -490,11 +519,15 @@ double defuzzify(const Engine::Impl& im, std::size_t o, std::span<const Activate
   // The exact sweep applies whenever every activated term is piecewise
   // linear, even if the output has other terms that did not fire.
   bool exact = co.piecewise_linear;
+  std::size_t breakpoints = 0;
   for (std::size_t j = 0; exact && j < acts.size(); ++j) {
-    exact =
-        im.poly_end[acts[j].term] > im.poly_begin[acts[j].term] &&
-        (acts[j].implication == TNorm::minimum || acts[j].implication == TNorm::algebraic_product);
+    const std::size_t vertices = im.poly_end[acts[j].term] - im.poly_begin[acts[j].term];
+    breakpoints += 2 * vertices;
+    exact = vertices > 0 && (acts[j].implication == TNorm::minimum ||
+                             acts[j].implication == TNorm::algebraic_product);
   }
+  // Never overrun the scratch sized at compile time (quadrature needs none).
+  exact = exact && breakpoints <= im.n_breakpoints;
   if (exact) {
     switch (d) {
       case Defuzzifier::centroid:

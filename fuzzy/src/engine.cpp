@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <system_error>
 #include <thread>
 
 #include <fuzzy/error.hpp>
@@ -32,7 +33,10 @@ std::size_t emit(const detail::ResolvedExpression& e, Engine::Impl& im,
   if (e.kind == RuleExpression::Kind::proposition) {
     detail::RuleOp op;
     op.code = detail::RuleOp::proposition;
-    if (e.prop.term) {
+    if (!im.spec.inputs[e.prop.variable].enabled) {
+      // As fuzzylite: a proposition on a disabled input is 0, hedges or not.
+      op.membership = detail::k_disabled;
+    } else if (e.prop.term) {
       op.membership = u32(im.inputs[e.prop.variable].term_begin + *e.prop.term);
     } else {
       op.membership = detail::k_any;
@@ -175,8 +179,11 @@ void compile(Engine::Impl& im) {
     acts += co.act_capacity;
     if (co.piecewise_linear) {
       // Each activation contributes its vertices and at most one crossing
-      // per segment; activations of one term merge under maximum.
-      // Only piecewise-linear terms have vertices (poly_end == poly_begin otherwise).
+      // per segment. Under maximum, activations of one term merge per
+      // implication (two of them are piecewise linear: minimum and product).
+      // Only piecewise-linear terms have vertices (poly_end == poly_begin
+      // otherwise). defuzzify() checks the need against this capacity and
+      // falls back to quadrature rather than overrun it.
       std::size_t longest = 0, sum = 0;
       for (std::uint32_t t = co.term_begin; t < co.term_end; ++t) {
         const std::size_t n = im.poly_end[t] - im.poly_begin[t];
@@ -184,7 +191,7 @@ void compile(Engine::Impl& im) {
         sum += 2 * n;
       }
       const std::size_t bound = co.aggregation == SNorm::maximum
-                                    ? std::min(sum, 2 * longest * co.act_capacity)
+                                    ? std::min(2 * sum, 2 * longest * co.act_capacity)
                                     : 2 * longest * co.act_capacity;
       breakpoints = std::max(breakpoints, bound + 4);
       sweep = std::max<std::size_t>(sweep, co.act_capacity);
@@ -261,6 +268,10 @@ double antecedent(const Engine::Impl& im, const CompiledRule& r, const CompiledB
     const RuleOp& op = im.ops[i];
     switch (op.code) {
       case RuleOp::proposition: {
+        if (op.membership == k_disabled) {
+          stack[top++] = 0.0;
+          break;
+        }
         double m = op.membership == k_any ? 1.0 : mu[op.membership];
         if (op.hedge_count != 0) m = apply_hedges(im, op.hedge_offset, op.hedge_count, m);
         stack[top++] = m;
@@ -421,14 +432,31 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
       // Activations of one term combine exactly when the aggregation allows
       // it: max_i I(d_i, mu) = I(max_i d_i, mu) for any monotone implication;
       // weighted defuzzifiers with an aggregation combine weights by it.
+      // Weighted defuzzifiers never use the implication, so it does not
+      // separate their activations; integral ones merge per (term, implication).
       const bool integral = is_integral(co.defuzzifier);
       const bool merge = co.has_aggregation && (!integral || co.aggregation == SNorm::maximum);
-      std::int32_t& slot = s.slots[cc.term];
-      if (merge && slot >= 0 && acts[slot].implication == implication) {
-        acts[slot].degree = detail::snorm(co.aggregation, acts[slot].degree, d);
-        continue;
+      if (merge) {
+        std::int32_t& slot = s.slots[cc.term];
+        std::int32_t found = -1;
+        if (slot >= 0) {
+          if (!integral || acts[slot].implication == implication) {
+            found = slot;
+          } else {
+            // Rare: the term fired from blocks with different implications.
+            for (std::uint32_t k = 0; k < n; ++k) {
+              if (acts[k].term == cc.term && acts[k].implication == implication) {
+                found = static_cast<std::int32_t>(k);
+              }
+            }
+          }
+        }
+        if (found >= 0) {
+          acts[found].degree = detail::snorm(co.aggregation, acts[found].degree, d);
+          continue;
+        }
+        if (slot < 0) slot = static_cast<std::int32_t>(n);
       }
-      if (merge && slot < 0) slot = static_cast<std::int32_t>(n);
       acts[n++] = Activated{d, cc.term, implication};
     }
   }
@@ -522,7 +550,9 @@ void Engine::evaluate_batch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
                 std::to_string(outputs.cols()));
   }
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t n_threads = std::min<std::size_t>(threads, std::max<std::size_t>(n, 1));
+  constexpr std::size_t k_max_threads = 256;
+  const std::size_t n_threads =
+      std::min<std::size_t>({threads, std::max<std::size_t>(n, 1), k_max_threads});
   auto work = [&](std::size_t lo, std::size_t hi) {
     double in[64];
     double out[64];
@@ -556,11 +586,20 @@ void Engine::evaluate_batch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
   std::vector<std::thread> pool;
   pool.reserve(n_threads - 1);
   const std::size_t chunk = (n + n_threads - 1) / n_threads;
-  for (std::size_t t = 1; t < n_threads; ++t) {
-    const std::size_t lo = std::min(n, t * chunk), hi = std::min(n, lo + chunk);
-    pool.emplace_back(work, lo, hi);
+  std::size_t started = 1;
+  try {
+    for (; started < n_threads; ++started) {
+      const std::size_t lo = std::min(n, started * chunk), hi = std::min(n, lo + chunk);
+      pool.emplace_back(work, lo, hi);
+    }
+  } catch (const std::system_error&) {
+    // The system refused a thread: this thread takes the remaining chunks.
   }
   work(0, std::min(n, chunk));
+  for (std::size_t t = started; t < n_threads; ++t) {
+    const std::size_t lo = std::min(n, t * chunk), hi = std::min(n, lo + chunk);
+    work(lo, hi);
+  }
   for (std::thread& th : pool) th.join();
 }
 

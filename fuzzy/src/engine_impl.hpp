@@ -32,6 +32,8 @@ struct RuleOp {
   std::uint32_t hedge_offset = 0;
 };
 inline constexpr std::uint32_t k_any = 0xffffffffu;
+/// RuleOp::membership of a proposition on a disabled input: always 0.
+inline constexpr std::uint32_t k_disabled = 0xfffffffeu;
 
 struct CompiledConsequent {
   std::uint32_t output = 0;

@@ -185,6 +185,9 @@ class Validator {
       fail(pointer, "range must be finite, got " + format_range(min, max));
     }
     if (!(min < max)) fail(pointer, "empty or inverted range " + format_range(min, max));
+    if (!is_finite(max - min)) {
+      fail(pointer, "range too wide: its width overflows, got " + format_range(min, max));
+    }
   }
 
   // Checks the terms common to inputs and outputs; returns their names.

@@ -184,9 +184,12 @@ class Table {
   std::vector<std::vector<std::string>> rows_;
 };
 
+// A full disk or a closed pipe is an error (exit 1), not a silent success.
 void write_stdout(const std::string& text) {
-  std::fwrite(text.data(), 1, text.size(), stdout);
-  std::fflush(stdout);
+  const std::size_t written = std::fwrite(text.data(), 1, text.size(), stdout);
+  if (written != text.size() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    throw std::runtime_error("cannot write to standard output");
+  }
 }
 
 // ---------------------------------------------------------------- parsing

@@ -228,3 +228,11 @@ if(EXISTS "${rules}/tipper.json")
                     STDIN "${data}/tipper.csv"
                     STDOUT_REGEX "^service,food,tip,tip_tsk\n3,8,[^\n]+\n10,0,[^\n]+\n$")
 endif()
+
+# A failed write (full disk) is an error: exit 1, not a silent success.
+if(EXISTS /dev/full)
+  add_test(NAME cli.write_error_exits_1
+           COMMAND sh -c "\"$1\" check \"$2\" > /dev/full; test $? -eq 1" sh
+                   $<TARGET_FILE:fuzzy_cli> ${rules}/tipper.json)
+  set_tests_properties(cli.write_error_exits_1 PROPERTIES LABELS cli)
+endif()

@@ -368,4 +368,63 @@ TEST(Engine, WrongSizesGiveNaNNotACrash) {
   EXPECT_THROW(e.evaluate(std::vector<double>{1.0, 2.0}), fuzzy::Error);
 }
 
+TEST(Engine, SameTermFromBlocksWithDifferentImplicationsIsExact) {
+  // Output term s = triangle(0, 0, 10), i.e. mu(y) = 1 - y/10. Block A clips
+  // it at 0.3 (minimum); block B scales it by 0.5 (product), with 20 equal
+  // rules. mu(y) = max(min(0.3, 1 - y/10), 0.5 (1 - y/10)):
+  //   [0, 4]: 0.5 (1 - y/10);  [4, 7]: 0.3;  [7, 10]: 1 - y/10.
+  //   area   = 1.6 + 0.9 + 0.45 = 2.95
+  //   moment = 0.5 (8 - 64/30) + 0.3 (49 - 16)/2 + (51/2 - 657/30)
+  EngineSpec s = ramp_inputs();
+  s.outputs.push_back(
+      output("y", 0, 10, Defuzzifier::centroid, {term("s", Shape::triangle, {0, 0, 10})}));
+  RuleBlock a = block({"if x is low then y is s with 0.6"});  // 0.6 x 0.5 = 0.3
+  RuleBlock b = block(std::vector<std::string>(20, "if x is low then y is s"));
+  b.name = "product";
+  b.implication = fuzzy::TNorm::algebraic_product;
+  s.rule_blocks = {a, b};
+  const double moment = 0.5 * (8.0 - 64.0 / 30.0) + 0.3 * 33.0 / 2.0 + (25.5 - 657.0 / 30.0);
+  EXPECT_NEAR(eval1(Engine(s), 5.0), moment / 2.95, 1e-12);
+}
+
+TEST(Engine, WeightedMergeIgnoresTheImplication) {
+  // With an aggregation, activations of one term combine (maximum) whatever
+  // their block's implication: lo = max(0.5, 0.5), hi = 0.5, so z = 50.
+  EngineSpec s = ramp_inputs();
+  s.outputs.push_back(
+      output("z", 0, 100, Defuzzifier::weighted_average,
+             {term("lo", Shape::constant, {0}), term("hi", Shape::constant, {100})}));
+  s.outputs[0].aggregation = fuzzy::SNorm::maximum;
+  RuleBlock a = block({"if x is low then z is lo", "if x is low then z is hi"});
+  RuleBlock b = block({"if x is low then z is lo"});
+  b.name = "product";
+  b.implication = fuzzy::TNorm::algebraic_product;
+  s.rule_blocks = {a, b};
+  EXPECT_NEAR(eval1(Engine(s), 5.0), 50.0, 1e-12);
+}
+
+TEST(Engine, PropositionsOnDisabledInputsAreZero) {
+  // As fuzzylite: 0 whatever the hedges, so "not low" does not fire either.
+  EngineSpec s = ramp_inputs();
+  s.inputs[0].enabled = false;
+  s.outputs.push_back(
+      output("z", 0, 100, Defuzzifier::weighted_average, {term("a", Shape::constant, {10})}));
+  s.outputs[0].default_value = -1.0;
+  s.rule_blocks.push_back(block({"if x is not low then z is a", "if x is low then z is a"}));
+  EXPECT_EQ(eval1(Engine(s), 3.0), -1.0);
+}
+
+TEST(Engine, RangeWhoseWidthOverflowsIsRejected) {
+  EngineSpec s = ramp_inputs();
+  s.outputs.push_back(output("y", -1.7e308, 1.7e308, Defuzzifier::centroid,
+                             {term("s", Shape::triangle, {0, 0.5, 1})}));
+  s.rule_blocks.push_back(block({"if x is low then y is s"}));
+  try {
+    Engine e(s);
+    ADD_FAILURE() << "accepted";
+  } catch (const fuzzy::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/outputs/0/range"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace

@@ -1,0 +1,20 @@
+add_library(fuzzynav_uav
+  src/dynamics.cpp
+  src/obstacle.cpp
+  src/path.cpp
+  src/sensor.cpp
+  src/tracker.cpp
+)
+add_library(fuzzynav::uav ALIAS fuzzynav_uav)
+set_target_properties(fuzzynav_uav PROPERTIES
+  OUTPUT_NAME fuzzynav_uav
+  EXPORT_NAME uav
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+fuzzynav_target_options(fuzzynav_uav)
+target_include_directories(fuzzynav_uav
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fuzzynav_uav PUBLIC fuzzynav::fuzzy Eigen3::Eigen)
