@@ -1,17 +1,22 @@
-// The `fuzzy` command-line tool: checks, evaluates and explains JSON rulebases.
+// The `fuzzy` command-line tool: checks, evaluates and explains JSON rulebases and plots
+// their control surfaces.
 //
 // Exit status: 0 on success, 1 when a rulebase or an input value is wrong (the located
 // message goes to stderr), 2 on a usage error (unknown command or option, missing
 // argument; the message and the usage go to stderr).
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -43,6 +48,8 @@ constexpr std::string_view k_usage =
     "  eval FILE name=value ...      evaluate one sample, print output=value lines\n"
     "  eval FILE --csv               evaluate CSV rows from stdin, CSV on stdout\n"
     "  explain FILE name=value ...   print memberships, rule strengths and outputs\n"
+    "  surface FILE --x IN --y IN --output OUT (--svg PATH | --csv)\n"
+    "                                evaluate an output over a grid of two inputs\n"
     "  help [COMMAND]                print this help or a command's help\n"
     "\n"
     "options:\n"
@@ -87,6 +94,31 @@ constexpr std::string_view k_explain_usage =
     "  - every input's value and the membership of each of its terms;\n"
     "  - every rule's block, firing strength, whether it was activated, and its text;\n"
     "  - every output's activated terms with their degrees, and its crisp value.\n";
+
+constexpr std::string_view k_surface_usage =
+    "usage: fuzzy surface FILE --x INPUT --y INPUT --output OUTPUT (--svg PATH | --csv)\n"
+    "                    [--steps N] [name=value ...]\n"
+    "\n"
+    "Evaluates OUTPUT of the rulebase in FILE on an N x N grid spanning the ranges of the\n"
+    "inputs --x and --y (both ends included). Every other input is fixed at the value of\n"
+    "its name=value argument or, when none is given, at the midpoint of its range.\n"
+    "\n"
+    "With --csv: prints a header naming x, y and OUTPUT, then one x,y,value row per grid\n"
+    "point, x varying fastest, 17 significant digits (nan where no rule fires and the\n"
+    "output declares no default).\n"
+    "With --svg PATH: writes a self-contained SVG control surface: a heat map (viridis\n"
+    "colours, nan cells grey and hatched), axes with the input names and ranges, and a\n"
+    "colour bar with the minimum and maximum. PATH is written through a temporary file\n"
+    "in the same directory, then renamed: a failure leaves no partial file.\n"
+    "\n"
+    "options:\n"
+    "  --x INPUT        the input along the horizontal axis\n"
+    "  --y INPUT        the input along the vertical axis (not the same as --x)\n"
+    "  --output OUTPUT  the output plotted\n"
+    "  --svg PATH       write an SVG image to PATH\n"
+    "  --csv            print the grid as CSV on stdout\n"
+    "  --steps N        grid points per axis, 2 to 1001 (default 41)\n"
+    "  -h, --help       print this help\n";
 
 /// A wrong command line: reported with the command's usage, exit status 2.
 class UsageError : public std::runtime_error {
@@ -637,7 +669,454 @@ int run_explain(const std::vector<std::string>& args) {
   return k_exit_ok;
 }
 
+// ---------------------------------------------------------------- surface
+
+constexpr std::size_t k_default_steps = 41;
+constexpr std::size_t k_min_steps = 2;
+constexpr std::size_t k_max_steps = 1001;
+
+/// The options of `surface`; positionals are FILE then name=value arguments.
+struct SurfaceArguments {
+  std::vector<std::string> positional;
+  bool help = false;
+  bool csv = false;
+  std::optional<std::string> x, y, output, svg, steps;
+};
+
+SurfaceArguments parse_surface_arguments(const std::vector<std::string>& args) {
+  SurfaceArguments out;
+  const std::array<std::pair<std::string_view, std::optional<std::string>*>, 5> valued = {{
+      {"--x", &out.x},
+      {"--y", &out.y},
+      {"--output", &out.output},
+      {"--svg", &out.svg},
+      {"--steps", &out.steps},
+  }};
+  bool options_done = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (options_done || a.size() < 2 || a[0] != '-') {
+      out.positional.push_back(a);
+      continue;
+    }
+    if (a == "--") {
+      options_done = true;
+      continue;
+    }
+    if (a == "-h" || a == "--help") {
+      out.help = true;
+      continue;
+    }
+    if (a == "--csv") {
+      out.csv = true;
+      continue;
+    }
+    bool matched = false;
+    for (const auto& [name, target] : valued) {
+      const std::string prefix = std::string(name) + "=";
+      if (a == name) {
+        if (i + 1 >= args.size()) {
+          throw UsageError("option " + std::string(name) + " needs a value", k_surface_usage);
+        }
+        *target = args[++i];
+      } else if (a.rfind(prefix, 0) == 0) {
+        *target = a.substr(prefix.size());
+      } else {
+        continue;
+      }
+      matched = true;
+      break;
+    }
+    if (!matched) throw UsageError("unknown option '" + a + "'", k_surface_usage);
+  }
+  return out;
+}
+
+std::string output_names(const fuzzy::Engine& engine) {
+  std::vector<std::string> names;
+  for (const fuzzy::OutputVariable& v : engine.spec().outputs) names.push_back(v.name);
+  return join(names, ", ");
+}
+
+std::size_t surface_input(const fuzzy::Engine& engine, const std::string& name,
+                          std::string_view option) {
+  const std::optional<std::size_t> index = engine.input_index(name);
+  if (!index || *index >= engine.input_count()) {
+    throw InputError(std::string(option) + ": unknown input '" + name +
+                     "' (inputs: " + join(input_names(engine), ", ") + ")");
+  }
+  return *index;
+}
+
+std::size_t parse_steps(const std::optional<std::string>& text) {
+  if (!text) return k_default_steps;
+  std::size_t n = 0;
+  const char* last = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), last, n);
+  if (text->empty() || ec != std::errc() || ptr != last || n < k_min_steps || n > k_max_steps) {
+    throw InputError("--steps: expected an integer from " + std::to_string(k_min_steps) + " to " +
+                     std::to_string(k_max_steps) + ", got '" + *text + "'");
+  }
+  return n;
+}
+
+/// `steps` points from lo to hi, both included exactly.
+std::vector<double> grid_axis(double lo, double hi, std::size_t steps) {
+  std::vector<double> axis(steps);
+  const double last = static_cast<double>(steps - 1);
+  for (std::size_t i = 0; i < steps; ++i) {
+    axis[i] = lo + (hi - lo) * (static_cast<double>(i) / last);
+  }
+  axis.back() = hi;
+  return axis;
+}
+
+/// Text escaped for XML content and attribute values.
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+/// Viridis (matplotlib's perceptually uniform map) sampled at 9 evenly spaced points;
+/// `viridis` interpolates linearly between them.
+constexpr std::array<std::array<int, 3>, 9> k_viridis = {{{0x44, 0x01, 0x54},
+                                                          {0x47, 0x2d, 0x7b},
+                                                          {0x3b, 0x52, 0x8b},
+                                                          {0x2c, 0x72, 0x8e},
+                                                          {0x21, 0x90, 0x8c},
+                                                          {0x27, 0xad, 0x81},
+                                                          {0x5d, 0xc8, 0x63},
+                                                          {0xaa, 0xdc, 0x32},
+                                                          {0xfd, 0xe7, 0x25}}};
+
+std::string hex_colour(const std::array<double, 3>& rgb) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<unsigned>(std::lround(rgb[0])),
+                static_cast<unsigned>(std::lround(rgb[1])),
+                static_cast<unsigned>(std::lround(rgb[2])));
+  return buf;
+}
+
+/// The colour of t in [0, 1] (clamped).
+std::string viridis(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  const double pos = t * static_cast<double>(k_viridis.size() - 1);
+  const auto k = std::min(static_cast<std::size_t>(pos), k_viridis.size() - 2);
+  const double f = pos - static_cast<double>(k);
+  std::array<double, 3> rgb{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    rgb[c] = (1.0 - f) * k_viridis[k][c] + f * k_viridis[k + 1][c];
+  }
+  return hex_colour(rgb);
+}
+
+/// Coordinates in the SVG, 2 decimals.
+std::string px(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+/// What a surface plot shows.
+struct Surface {
+  std::string title;
+  std::string subtitle;  // the fixed inputs
+  std::string x_name, y_name, output_name;
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  std::size_t steps = 0;
+  Eigen::VectorXd values;  // steps x steps, x fastest
+};
+
+std::string render_svg(const Surface& s) {
+  constexpr double k_left = 80.0, k_top = 70.0, k_size = 400.0;
+  constexpr double k_bar_left = k_left + k_size + 40.0, k_bar_width = 20.0;
+  constexpr double k_width = k_bar_left + k_bar_width + 90.0;
+  constexpr double k_height = k_top + k_size + 70.0;
+  constexpr int k_ticks = 4;
+
+  double lo = 0.0, hi = 0.0;
+  bool any_finite = false;
+  std::size_t nan_cells = 0;
+  for (Eigen::Index i = 0; i < s.values.size(); ++i) {
+    const double v = s.values(i);
+    if (!std::isfinite(v)) {
+      ++nan_cells;
+      continue;
+    }
+    if (!any_finite) lo = hi = v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    any_finite = true;
+  }
+
+  std::string o;
+  o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(k_width) + "\" height=\"" +
+       px(k_height) + "\" viewBox=\"0 0 " + px(k_width) + " " + px(k_height) +
+       "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  o += "<title>" + xml_escape(s.title) + "</title>\n";
+  o += "<defs>\n<pattern id=\"nan\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\">"
+       "<rect width=\"6\" height=\"6\" fill=\"#c8c8c8\"/>"
+       "<path d=\"M0,6 L6,0 M-1,1 L1,-1 M5,7 L7,5\" stroke=\"#808080\" stroke-width=\"1\"/>"
+       "</pattern>\n";
+  o += "<linearGradient id=\"ramp\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
+  for (std::size_t k = 0; k < k_viridis.size(); ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(k_viridis.size() - 1);
+    o += "<stop offset=\"" + px(t) + "\" stop-color=\"" + viridis(t) + "\"/>";
+  }
+  o += "</linearGradient>\n</defs>\n";
+  o += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o += "<text x=\"" + px(k_width / 2) + "\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">" +
+       xml_escape(s.title) + "</text>\n";
+  if (!s.subtitle.empty()) {
+    o += "<text x=\"" + px(k_width / 2) + "\" y=\"48\" text-anchor=\"middle\" fill=\"#444\">" +
+         xml_escape(s.subtitle) + "</text>\n";
+  }
+
+  // The heat map: row j (y) drawn from the bottom up, column i (x) from left to right.
+  const double n = static_cast<double>(s.steps);
+  auto edge = [&](std::size_t k) { return k_size * static_cast<double>(k) / n; };
+  o += "<g shape-rendering=\"crispEdges\">\n";
+  for (std::size_t j = 0; j < s.steps; ++j) {
+    const double y0 = k_top + k_size - edge(j + 1);
+    const double y1 = k_top + k_size - edge(j);
+    for (std::size_t i = 0; i < s.steps; ++i) {
+      const double v = s.values(static_cast<Eigen::Index>(j * s.steps + i));
+      std::string fill;
+      if (!std::isfinite(v)) {
+        fill = "url(#nan)";
+      } else {
+        fill = viridis(hi > lo ? (v - lo) / (hi - lo) : 0.5);
+      }
+      const double x0 = k_left + edge(i);
+      const double x1 = k_left + edge(i + 1);
+      o += "<rect x=\"" + px(x0) + "\" y=\"" + px(y0) + "\" width=\"" + px(x1 - x0) +
+           "\" height=\"" + px(y1 - y0) + "\" fill=\"" + fill + "\"/>\n";
+    }
+  }
+  o += "</g>\n";
+  o += "<rect x=\"" + px(k_left) + "\" y=\"" + px(k_top) + "\" width=\"" + px(k_size) +
+       "\" height=\"" + px(k_size) + "\" fill=\"none\" stroke=\"black\"/>\n";
+
+  // Axes: ticks at the range ends and in between, labels with the input names.
+  for (int k = 0; k <= k_ticks; ++k) {
+    const double f = static_cast<double>(k) / k_ticks;
+    const double tx = k_left + f * k_size;
+    const double ty = k_top + k_size - f * k_size;
+    const double bottom = k_top + k_size;
+    o += "<line x1=\"" + px(tx) + "\" y1=\"" + px(bottom) + "\" x2=\"" + px(tx) + "\" y2=\"" +
+         px(bottom + 5) + "\" stroke=\"black\"/>\n";
+    o += "<text x=\"" + px(tx) + "\" y=\"" + px(bottom + 19) + "\" text-anchor=\"middle\">" +
+         format_short(s.x_min + f * (s.x_max - s.x_min)) + "</text>\n";
+    o += "<line x1=\"" + px(k_left - 5) + "\" y1=\"" + px(ty) + "\" x2=\"" + px(k_left) +
+         "\" y2=\"" + px(ty) + "\" stroke=\"black\"/>\n";
+    o += "<text x=\"" + px(k_left - 8) + "\" y=\"" + px(ty + 4) + "\" text-anchor=\"end\">" +
+         format_short(s.y_min + f * (s.y_max - s.y_min)) + "</text>\n";
+  }
+  o += "<text x=\"" + px(k_left + k_size / 2) + "\" y=\"" + px(k_top + k_size + 45) +
+       "\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(s.x_name) + "</text>\n";
+  const std::string y_label_x = px(k_left - 55), y_label_y = px(k_top + k_size / 2);
+  o += "<text x=\"" + y_label_x + "\" y=\"" + y_label_y +
+       "\" text-anchor=\"middle\" font-size=\"14\" transform=\"rotate(-90 " + y_label_x + " " +
+       y_label_y + ")\">" + xml_escape(s.y_name) + "</text>\n";
+
+  // The colour bar, its min and max, the output name and (if any) the nan swatch.
+  const double bar_height = nan_cells > 0 ? k_size - 40 : k_size;
+  o += "<rect x=\"" + px(k_bar_left) + "\" y=\"" + px(k_top) + "\" width=\"" + px(k_bar_width) +
+       "\" height=\"" + px(bar_height) + "\" fill=\"" + (any_finite ? "url(#ramp)" : "url(#nan)") +
+       "\" stroke=\"black\"/>\n";
+  const std::string label_x = px(k_bar_left + k_bar_width + 6);
+  o += "<text x=\"" + label_x + "\" y=\"" + px(k_top + 10) + "\">" +
+       (any_finite ? format_short(hi) : "nan") + "</text>\n";
+  o += "<text x=\"" + label_x + "\" y=\"" + px(k_top + bar_height) + "\">" +
+       (any_finite ? format_short(lo) : "nan") + "</text>\n";
+  o += "<text x=\"" + px(k_bar_left + k_bar_width / 2) + "\" y=\"" + px(k_top - 10) +
+       "\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(s.output_name) + "</text>\n";
+  if (nan_cells > 0) {
+    const double swatch_top = k_top + k_size - 20;
+    o += "<rect x=\"" + px(k_bar_left) + "\" y=\"" + px(swatch_top) + "\" width=\"" +
+         px(k_bar_width) + "\" height=\"20\" fill=\"url(#nan)\" stroke=\"black\"/>\n";
+    o += "<text x=\"" + label_x + "\" y=\"" + px(swatch_top + 14) + "\">nan</text>\n";
+  }
+  o += "</svg>\n";
+  return o;
+}
+
+/// Writes `text` to `path` atomically: a temporary file in the same directory, then a
+/// rename over `path`. On failure the temporary file is removed and nothing is left.
+void write_file_atomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.parent_path();
+  std::random_device seed;
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, ".tmp%08x", static_cast<unsigned>(seed()));
+  const fs::path temp = dir / ("." + target.filename().string() + suffix);
+  auto fail = [&](const std::string& why) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw InputError(path + ": cannot write: " + why);
+  };
+  std::error_code ec;
+  if (target.filename().empty() || fs::is_directory(target, ec)) fail("is a directory");
+  std::FILE* file = std::fopen(temp.c_str(), "wx");
+  if (file == nullptr) {
+    const int err = errno;
+    throw InputError(path + ": cannot write: " + std::strerror(err));
+  }
+  errno = 0;
+  const std::size_t written = std::fwrite(text.data(), 1, text.size(), file);
+  const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
+  const bool closed = std::fclose(file) == 0;
+  if (!closed || !flushed || written != text.size()) {
+    fail(errno != 0 ? std::strerror(errno) : "write failed");
+  }
+  fs::rename(temp, target, ec);
+  if (ec) fail(ec.message());
+}
+
+int run_surface(const std::vector<std::string>& args) {
+  const SurfaceArguments a = parse_surface_arguments(args);
+  if (a.help) {
+    write_stdout(std::string(k_surface_usage));
+    return k_exit_ok;
+  }
+  if (a.positional.empty()) throw UsageError("surface needs a FILE", k_surface_usage);
+  std::vector<std::string> missing;
+  if (!a.x) missing.emplace_back("--x");
+  if (!a.y) missing.emplace_back("--y");
+  if (!a.output) missing.emplace_back("--output");
+  if (!missing.empty()) {
+    throw UsageError("surface needs " + join(missing, ", "), k_surface_usage);
+  }
+  if (a.csv == a.svg.has_value()) {
+    throw UsageError(
+        a.csv ? "--svg and --csv exclude each other" : "surface needs --svg PATH or --csv",
+        k_surface_usage);
+  }
+  if (a.svg && a.svg->empty()) throw UsageError("option --svg needs a PATH", k_surface_usage);
+  const std::size_t steps = parse_steps(a.steps);
+
+  const fuzzy::Engine engine = load_engine(a.positional[0]);
+  const fuzzy::EngineSpec& spec = engine.spec();
+  const std::size_t xi = surface_input(engine, *a.x, "--x");
+  const std::size_t yi = surface_input(engine, *a.y, "--y");
+  if (xi == yi) {
+    throw InputError("--x and --y are both '" + *a.x + "': choose two different inputs");
+  }
+  const std::optional<std::size_t> output = engine.output_index(*a.output);
+  if (!output || *output >= engine.output_count()) {
+    throw InputError("--output: unknown output '" + *a.output +
+                     "' (outputs: " + output_names(engine) + ")");
+  }
+
+  // The fixed inputs: given as name=value, or the midpoint of their range.
+  const std::size_t n_in = engine.input_count();
+  std::vector<double> fixed(n_in);
+  std::vector<bool> given(n_in, false);
+  for (std::size_t i = 0; i < n_in; ++i) fixed[i] = 0.5 * (spec.inputs[i].min + spec.inputs[i].max);
+  for (auto it = a.positional.begin() + 1; it != a.positional.end(); ++it) {
+    const std::string& arg = *it;
+    const std::size_t eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("malformed argument '" + arg + "': expected name=value");
+    }
+    const std::string name = arg.substr(0, eq);
+    const std::string text = arg.substr(eq + 1);
+    const std::optional<std::size_t> index = engine.input_index(name);
+    if (!index || *index >= n_in) {
+      throw InputError("unknown input '" + name + "' (inputs: " + join(input_names(engine), ", ") +
+                       ")");
+    }
+    if (*index == xi || *index == yi) {
+      throw InputError("input '" + name + "' is the " + (*index == xi ? "--x" : "--y") +
+                       " axis: it cannot be fixed");
+    }
+    if (given[*index]) throw InputError("input '" + name + "' given more than once");
+    const std::optional<double> value = parse_number(text);
+    if (!value) {
+      throw InputError("input '" + name + "': not a number: '" + text +
+                       "' (expected a decimal number, nan, inf or -inf)");
+    }
+    fixed[*index] = *value;
+    given[*index] = true;
+  }
+
+  const fuzzy::InputVariable& xv = spec.inputs[xi];
+  const fuzzy::InputVariable& yv = spec.inputs[yi];
+  const std::vector<double> xs = grid_axis(xv.min, xv.max, steps);
+  const std::vector<double> ys = grid_axis(yv.min, yv.max, steps);
+  const auto rows = static_cast<Eigen::Index>(steps * steps);
+  Eigen::MatrixXd inputs(rows, static_cast<Eigen::Index>(n_in));
+  for (std::size_t j = 0; j < steps; ++j) {
+    for (std::size_t i = 0; i < steps; ++i) {
+      const auto r = static_cast<Eigen::Index>(j * steps + i);
+      for (std::size_t k = 0; k < n_in; ++k) inputs(r, static_cast<Eigen::Index>(k)) = fixed[k];
+      inputs(r, static_cast<Eigen::Index>(xi)) = xs[i];
+      inputs(r, static_cast<Eigen::Index>(yi)) = ys[j];
+    }
+  }
+  Eigen::MatrixXd outputs(rows, static_cast<Eigen::Index>(engine.output_count()));
+  engine.evaluate_batch(inputs, outputs, 0);
+  const fuzzy::OutputVariable& ov = spec.outputs[*output];
+
+  if (a.csv) {
+    std::string out = xv.name + "," + yv.name + "," + ov.name + "\n";
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      out += format_full(inputs(r, static_cast<Eigen::Index>(xi))) + "," +
+             format_full(inputs(r, static_cast<Eigen::Index>(yi))) + "," +
+             format_full(outputs(r, static_cast<Eigen::Index>(*output))) + "\n";
+    }
+    write_stdout(out);
+    return k_exit_ok;
+  }
+
+  Surface s;
+  s.title = (spec.name.empty() ? std::string("rulebase") : spec.name) + ": " + ov.name + " over " +
+            xv.name + " and " + yv.name;
+  std::vector<std::string> others;
+  for (std::size_t k = 0; k < n_in; ++k) {
+    if (k != xi && k != yi) others.push_back(spec.inputs[k].name + " = " + format_short(fixed[k]));
+  }
+  if (!others.empty()) s.subtitle = "fixed: " + join(others, ", ");
+  s.x_name = xv.name;
+  s.y_name = yv.name;
+  s.output_name = ov.name;
+  s.x_min = xv.min;
+  s.x_max = xv.max;
+  s.y_min = yv.min;
+  s.y_max = yv.max;
+  s.steps = steps;
+  s.values = outputs.col(static_cast<Eigen::Index>(*output));
+  write_file_atomically(*a.svg, render_svg(s));
+  write_stdout(*a.svg + ": " + std::to_string(steps) + " x " + std::to_string(steps) +
+               " surface of " + ov.name + "\n");
+  return k_exit_ok;
+}
+
 std::string_view usage_of(std::string_view command) {
+  if (command == "surface") return k_surface_usage;
   if (command == "check") return k_check_usage;
   if (command == "eval") return k_eval_usage;
   if (command == "explain") return k_explain_usage;
@@ -671,6 +1150,7 @@ int run(const std::vector<std::string>& args) {
   if (command == "check") return run_check(rest);
   if (command == "eval") return run_eval(rest);
   if (command == "explain") return run_explain(rest);
+  if (command == "surface") return run_surface(rest);
   if (!command.empty() && command[0] == '-') {
     throw UsageError("unknown option '" + command + "'", k_usage);
   }

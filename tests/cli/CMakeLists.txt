@@ -236,3 +236,164 @@ if(EXISTS /dev/full)
                    $<TARGET_FILE:fuzzy_cli> ${rules}/tipper.json)
   set_tests_properties(cli.write_error_exits_1 PROPERTIES LABELS cli)
 endif()
+
+# ---------------------------------------------------------------- surface
+# tipper on a 3 x 3 grid: service (x, fastest) and food in {0, 5, 10}. The values are
+# those of `fuzzy eval` at the same points, cross-checked with tests/golden/reference.py;
+# e.g. service = food = 10: generous clipped at 1 (area 5, centroid 25) and average at
+# 0.5 (area 3.75, centroid 15) -> (125 + 56.25) / 8.75 = 20.714285714285715.
+fuzzynav_cli_test(surface_csv_tipper
+                  ARGS surface "${rules}/tipper.json" --x service --y food --output tip --csv
+                       --steps 3
+                  STDOUT_REGEX "^service,food,tip\n0,0,5\n5,0,10\n10,0,15\n0,5,5\n5,5,15\n10,5,25\n0,10,15\n5,10,20\n10,10,20\\.714285714285715\n$")
+# Swapped axes, the other output and the --opt=value spelling: x = food, y = service.
+fuzzynav_cli_test(surface_csv_swapped
+                  ARGS surface "${rules}/tipper.json" --y service --x=food --output=tip_tsk
+                       --steps=3 --csv
+                  STDOUT_REGEX "^food,service,tip_tsk\n0,0,5\n5,0,5\n10,0,15\n0,5,10\n5,5,15\n10,5,19\n0,10,15\n5,10,25\n10,10,21\\.666666666666668\n$")
+fuzzynav_cli_test(help_surface ARGS surface --help
+                  STDOUT_REGEX "^usage: fuzzy surface FILE --x INPUT --y INPUT" "midpoint")
+fuzzynav_cli_test(help_topic_surface ARGS help surface STDOUT_REGEX "^usage: fuzzy surface FILE")
+fuzzynav_cli_test(help_lists_surface ARGS --help STDOUT_REGEX "\n  surface FILE ")
+
+# A third input fixed at its midpoint or at name=value, and nan cells. three.json: x, y in
+# [0, 10] and z in [0, 4], one term "high" each (ramps: x/10, y/10, z/4); o = weighted
+# average of 10 (rule "z is high", strength z/4) and 0 (rule "x is high and y is high",
+# strength min(x, y)/10), no default. z at its midpoint 2: 10 at (0, 0), (10, 0), (0, 10)
+# and 10 * 0.5 / 1.5 at (10, 10). z = 0: only the second rule can fire, so nan except
+# at (10, 10), where o = 0.
+set(three "${CMAKE_CURRENT_BINARY_DIR}/surface/three.json")
+file(WRITE "${three}" [=[
+{"name": "three",
+ "inputs": [
+  {"name": "x", "range": [0, 10], "terms": [{"name": "high", "shape": "ramp", "params": [0, 10]}]},
+  {"name": "y", "range": [0, 10], "terms": [{"name": "high", "shape": "ramp", "params": [0, 10]}]},
+  {"name": "z", "range": [0, 4], "terms": [{"name": "high", "shape": "ramp", "params": [0, 4]}]}],
+ "outputs": [
+  {"name": "o", "range": [0, 10], "defuzzifier": "weighted-average", "aggregation": null,
+   "default": null,
+   "terms": [{"name": "zero", "shape": "constant", "params": [0]},
+             {"name": "ten", "shape": "constant", "params": [10]}]}],
+ "rule_blocks": [
+  {"and": "minimum", "or": "maximum", "implication": "minimum",
+   "rules": ["if z is high then o is ten", "if x is high and y is high then o is zero"]}]}
+]=])
+fuzzynav_cli_test(surface_midpoint ARGS surface "${three}" --x x --y y --output o --csv --steps 2
+                  STDOUT_REGEX "^x,y,o\n0,0,10\n10,0,10\n0,10,10\n10,10,3\\.3333333333333335\n$")
+fuzzynav_cli_test(surface_fixed_nan ARGS surface "${three}" --x y --y x --output o --csv --steps 2
+                       z=0
+                  STDOUT_REGEX "^y,x,o\n0,0,nan\n10,0,nan\n0,10,nan\n10,10,0\n$")
+
+# Errors: usage errors exit 2 with the usage, bad names or values exit 1; nothing on stdout.
+set(surface_args surface "${rules}/tipper.json")
+fuzzynav_cli_test(surface_without_file ARGS surface EXIT 2 STDOUT_EMPTY
+                  STDERR_REGEX "surface needs a FILE" "usage: fuzzy surface")
+fuzzynav_cli_test(surface_missing_axes ARGS ${surface_args} --output tip --csv EXIT 2
+                  STDOUT_EMPTY STDERR_REGEX "surface needs --x, --y\n" "usage: fuzzy surface")
+fuzzynav_cli_test(surface_missing_output ARGS ${surface_args} --x service --y food --csv EXIT 2
+                  STDOUT_EMPTY STDERR_REGEX "surface needs --output\n")
+fuzzynav_cli_test(surface_missing_mode ARGS ${surface_args} --x service --y food --output tip
+                  EXIT 2 STDOUT_EMPTY STDERR_REGEX "surface needs --svg PATH or --csv")
+fuzzynav_cli_test(surface_both_modes
+                  ARGS ${surface_args} --x service --y food --output tip --csv --svg x.svg
+                  EXIT 2 STDOUT_EMPTY STDERR_REGEX "--svg and --csv exclude each other")
+fuzzynav_cli_test(surface_option_without_value ARGS ${surface_args} --csv --x service --y
+                  EXIT 2 STDOUT_EMPTY STDERR_REGEX "option --y needs a value")
+fuzzynav_cli_test(surface_unknown_option ARGS ${surface_args} --x service --y food --output tip
+                       --csv --threads 2
+                  EXIT 2 STDOUT_EMPTY STDERR_REGEX "unknown option '--threads'")
+fuzzynav_cli_test(surface_unknown_x ARGS ${surface_args} --x speed --y food --output tip --csv
+                  EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "--x: unknown input 'speed' \\(inputs: service, food\\)")
+fuzzynav_cli_test(surface_output_as_y ARGS ${surface_args} --x service --y tip --output tip
+                       --csv
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "--y: unknown input 'tip' \\(inputs: ")
+fuzzynav_cli_test(surface_unknown_output ARGS ${surface_args} --x service --y food --output tips
+                       --csv
+                  EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "--output: unknown output 'tips' \\(outputs: tip, tip_tsk\\)")
+fuzzynav_cli_test(surface_same_axes ARGS ${surface_args} --x food --y food --output tip --csv
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "--x and --y are both 'food'")
+foreach(bad IN ITEMS 1 1002 0 -3 abc 4.5 "")
+  string(MAKE_C_IDENTIFIER "steps_${bad}" id)
+  fuzzynav_cli_test(surface_bad_${id}
+                    ARGS ${surface_args} --x service --y food --output tip --csv "--steps=${bad}"
+                    EXIT 1 STDOUT_EMPTY
+                    STDERR_REGEX "--steps: expected an integer from 2 to 1001, got '${bad}'")
+endforeach()
+fuzzynav_cli_test(surface_fixed_axis ARGS ${surface_args} --x service --y food --output tip --csv
+                       service=3
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "input 'service' is the --x axis")
+fuzzynav_cli_test(surface_fixed_unknown ARGS ${surface_args} --x service --y food --output tip
+                       --csv speed=3
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "unknown input 'speed' \\(inputs: service, food\\)")
+fuzzynav_cli_test(surface_broken_file ARGS surface "${data}/malformed.json" --x x --y y --output s
+                       --csv
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "malformed\\.json")
+
+# The shell checks below run in a fresh directory of their own ($3): --svg writes a file
+# starting with an XML declaration or <svg and ending with </svg>; a --csv grid has
+# steps^2 rows; every failing case exits with the status given ($4) and leaves the
+# directory empty (no output and no temporary file).
+set(surface_sh [=[
+set -u
+exe=$1; rules=$2; dir=$3; want=$4; shift 4
+rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || exit 99
+"$exe" surface "$rules" "$@" > stdout.txt 2> stderr.txt
+status=$?
+rm -f stdout.txt stderr.txt
+if [ "$status" -ne "$want" ]; then echo "exit status $status, expected $want"; exit 1; fi
+if [ "$want" -ne 0 ]; then
+  left=$(ls -A)
+  if [ -n "$left" ]; then echo "files left behind: $left"; exit 1; fi
+fi
+exit 0
+]=])
+function(fuzzynav_surface_sh name want)
+  add_test(NAME cli.surface_${name}
+           COMMAND sh -c "${surface_sh}" sh "$<TARGET_FILE:fuzzy_cli>" "${rules}/tipper.json"
+                   "${CMAKE_CURRENT_BINARY_DIR}/surface/${name}" ${want} ${ARGN})
+  set_tests_properties(cli.surface_${name} PROPERTIES LABELS cli)
+endfunction()
+set(axes --x service --y food --output tip)
+fuzzynav_surface_sh(nofile_unknown_x 1 --x speed --y food --output tip --svg out.svg)
+fuzzynav_surface_sh(nofile_same_axes 1 --x food --y food --output tip --svg out.svg)
+fuzzynav_surface_sh(nofile_unknown_output 1 --x service --y food --output tips --svg out.svg)
+fuzzynav_surface_sh(nofile_bad_steps 1 ${axes} --steps 1 --svg out.svg)
+fuzzynav_surface_sh(nofile_missing_output 2 --x service --y food --svg out.svg)
+fuzzynav_surface_sh(nofile_missing_dir 1 ${axes} --svg missing/out.svg)
+fuzzynav_surface_sh(nofile_directory 1 ${axes} --svg .)
+
+add_test(NAME cli.surface_svg
+         COMMAND sh -c [=[
+set -u
+dir=$3; rm -rf "$dir" && mkdir -p "$dir" || exit 99
+"$1" surface "$2" --x service --y food --output tip --steps 5 --svg "$dir/tip.svg" || exit 1
+head -c 5 "$dir/tip.svg" | grep -q '^<?xml' || head -c 4 "$dir/tip.svg" | grep -q '^<svg' ||
+  { echo "no <?xml or <svg at the start"; exit 1; }
+tail -n 1 "$dir/tip.svg" | grep -q '^</svg>$' || { echo "no </svg> at the end"; exit 1; }
+# 25 cells of the heat map plus the title with the rulebase and output names.
+test "$(grep -c '<rect x=[^>]*fill="#' "$dir/tip.svg")" -eq 25 || { echo "not 25 cells"; exit 1; }
+grep -q '<title>tipper: tip' "$dir/tip.svg" || { echo "no title"; exit 1; }
+test "$(ls -A "$dir")" = tip.svg || { echo "extra files: $(ls -A "$dir")"; exit 1; }
+]=] sh "$<TARGET_FILE:fuzzy_cli>" "${rules}/tipper.json" "${CMAKE_CURRENT_BINARY_DIR}/surface/svg")
+set_tests_properties(cli.surface_svg PROPERTIES LABELS cli)
+# The nan cells of surface_fixed_nan are drawn with the hatched pattern, and named.
+add_test(NAME cli.surface_svg_nan
+         COMMAND sh -c [=[
+set -u
+dir=$3; rm -rf "$dir" && mkdir -p "$dir" || exit 99
+"$1" surface "$2" --x y --y x --output o --steps 2 z=0 --svg "$dir/o.svg" || exit 1
+test "$(grep -c '<rect x=[^>]*height="[0-9.]*" fill="url(#nan)"/>' "$dir/o.svg")" -eq 3 ||
+  { echo "not 3 nan cells"; exit 1; }
+grep -q '<pattern id="nan"' "$dir/o.svg" || { echo "no hatch pattern"; exit 1; }
+grep -q 'fixed: z = 0' "$dir/o.svg" || { echo "the fixed input is not shown"; exit 1; }
+]=] sh "$<TARGET_FILE:fuzzy_cli>" "${three}" "${CMAKE_CURRENT_BINARY_DIR}/surface/svg_nan")
+set_tests_properties(cli.surface_svg_nan PROPERTIES LABELS cli)
+
+add_test(NAME cli.surface_csv_default_steps
+         COMMAND sh -c [=[
+rows=$("$1" surface "$2" --x service --y food --output tip --csv | wc -l) || exit 1
+test "$rows" -eq 1682 || { echo "$rows lines, expected 1 + 41 * 41"; exit 1; }
+]=] sh "$<TARGET_FILE:fuzzy_cli>" "${rules}/tipper.json")
+set_tests_properties(cli.surface_csv_default_steps PROPERTIES LABELS cli)
