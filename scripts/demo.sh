@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds fuzzynav (Release) and shows the `fuzzy` CLI on the example rulebases:
 # `fuzzy check` on every rules/*.json, then `fuzzy eval`, `fuzzy eval --csv` and
-# `fuzzy explain` on a few of them with sample inputs.
+# `fuzzy explain` on a few of them with sample inputs, and `fuzzy surface` SVGs in out/.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -52,5 +52,13 @@ if [ -f rules/dimmer.json ]; then
   done
   fz explain rules/dimmer.json ambient=0.3
 fi
+
+banner "fuzzy surface: control surfaces as SVG in out/"
+mkdir -p out
+fz surface rules/tipper.json --x service --y food --output tip --svg out/tipper_tip.svg
+for output in v dtheta; do
+  fz surface rules/uav_avoidance.json --x d --y alpha --output "$output" \
+    --svg "out/uav_avoidance_${output}.svg"
+done
 
 banner "demo done"
