@@ -72,7 +72,7 @@ struct CompiledOutput {
   SNorm aggregation = SNorm::maximum;
   Defuzzifier defuzzifier = Defuzzifier::centroid;
   int resolution = 0;             ///< 0: exact
-  bool piecewise_linear = false;  ///< the exact breakpoint method applies
+  bool piecewise_linear = false;  ///< the exact sweep may apply (see defuzzify())
   double default_value = 0.0;
   std::uint32_t term_begin = 0, term_end = 0;  ///< into Impl::output_terms
   std::uint32_t act_offset = 0;                ///< start of this output's activations in scratch

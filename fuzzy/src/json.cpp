@@ -770,6 +770,18 @@ Json write_range(double min, double max, const std::string& pointer) {
   return Json::array({number(min, child(pointer, 0)), number(max, child(pointer, 1))});
 }
 
+// The fields inputs and outputs share, in the order the format documents.
+template <typename Variable>
+Json write_variable_head(const Variable& v, const std::string& pointer) {
+  Json j = Json::object();
+  j["name"] = v.name;
+  j["description"] = v.description;
+  j["enabled"] = v.enabled;
+  j["range"] = write_range(v.min, v.max, child(pointer, "range"));
+  j["lock_range"] = v.lock_range;
+  return j;
+}
+
 Json write_activation(const Activation& activation, const std::string& pointer) {
   using Kind = Activation::Kind;
   const std::string method(to_string(activation.kind));
@@ -830,12 +842,7 @@ Json write_spec(const EngineSpec& spec) {
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     const InputVariable& v = spec.inputs[i];
     const std::string at = child("/inputs", i);
-    Json j = Json::object();
-    j["name"] = v.name;
-    j["description"] = v.description;
-    j["enabled"] = v.enabled;
-    j["range"] = write_range(v.min, v.max, child(at, "range"));
-    j["lock_range"] = v.lock_range;
+    Json j = write_variable_head(v, at);
     j["terms"] = write_terms(v.terms, child(at, "terms"));
     inputs.push_back(std::move(j));
   }
@@ -845,12 +852,7 @@ Json write_spec(const EngineSpec& spec) {
   for (std::size_t i = 0; i < spec.outputs.size(); ++i) {
     const OutputVariable& v = spec.outputs[i];
     const std::string at = child("/outputs", i);
-    Json j = Json::object();
-    j["name"] = v.name;
-    j["description"] = v.description;
-    j["enabled"] = v.enabled;
-    j["range"] = write_range(v.min, v.max, child(at, "range"));
-    j["lock_range"] = v.lock_range;
+    Json j = write_variable_head(v, at);
     j["defuzzifier"] = std::string(to_string(v.defuzzifier));
     j["aggregation"] = v.aggregation ? Json(std::string(to_string(*v.aggregation))) : Json(nullptr);
     j["resolution"] = v.resolution ? Json(*v.resolution) : Json(nullptr);

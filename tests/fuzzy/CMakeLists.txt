@@ -2,6 +2,8 @@ set(libs fuzzynav::fuzzy)
 
 fuzzynav_add_test(test_norms test_norms.cpp LIBS ${libs})
 fuzzynav_add_test(test_shapes test_shapes.cpp LIBS ${libs})
+# test_shapes also checks the compiled (internal) form of the terms.
+target_include_directories(test_shapes PRIVATE ${PROJECT_SOURCE_DIR}/fuzzy/src)
 fuzzynav_add_test(test_rule_parser test_rule_parser.cpp LIBS ${libs})
 fuzzynav_add_test(test_validate test_validate.cpp LIBS ${libs})
 fuzzynav_add_test(test_json test_json.cpp LIBS ${libs} nlohmann_json::nlohmann_json)

@@ -23,7 +23,7 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/term.hpp>
 
-#include "../../fuzzy/src/compiled_term.hpp"
+#include "compiled_term.hpp"
 
 namespace {
 

@@ -6,22 +6,16 @@ if(NOT Python3_Interpreter_FOUND)
   return()
 endif()
 
-# DESIGN.md: the tests use Debian's /usr/bin/python3. Take the interpreter
-# found by tests/CMakeLists.txt when it has numpy (needed by the brute-force
-# checks only), else /usr/bin/python3 when that one has it.
+# tests/CMakeLists.txt picks the interpreter (Debian's /usr/bin/python3, which
+# serves python3-numpy); numpy is needed by the brute-force checks only.
 set(golden_python ${Python3_EXECUTABLE})
-set(golden_numpy OFF)
-foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
-  if(EXISTS ${candidate})
-    execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE no_numpy
-                    OUTPUT_QUIET ERROR_QUIET)
-    if(no_numpy EQUAL 0)
-      set(golden_python ${candidate})
-      set(golden_numpy ON)
-      break()
-    endif()
-  endif()
-endforeach()
+execute_process(COMMAND ${golden_python} -c "import numpy" RESULT_VARIABLE no_numpy
+                OUTPUT_QUIET ERROR_QUIET)
+if(no_numpy EQUAL 0)
+  set(golden_numpy ON)
+else()
+  set(golden_numpy OFF)
+endif()
 
 set(golden_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(rules_dir ${PROJECT_SOURCE_DIR}/rules)

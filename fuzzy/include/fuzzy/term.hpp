@@ -64,7 +64,7 @@ std::string_view to_string(Shape shape) noexcept;
 std::optional<Shape> shape_from_string(std::string_view name) noexcept;
 
 /// True for shapes whose membership is piecewise linear in x (triangle,
-/// trapezoid, rectangle, ramp, discrete, constant): the exact defuzzifiers
+/// trapezoid, rectangle, ramp, binary, discrete, constant): the exact defuzzifiers
 /// apply to them.
 bool is_piecewise_linear(Shape shape) noexcept;
 /// True for shapes that are monotonic in x and can be inverted, as Tsukamoto

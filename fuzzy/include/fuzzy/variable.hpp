@@ -69,7 +69,7 @@ struct OutputVariable {
   /// Clamp the crisp output to [min, max].
   bool lock_range = false;
   /// Combines the activated terms into one set. Integral defuzzifiers need it
-  /// (maximum when absent). For weighted defuzzifiers, when present, the
+  /// (a JSON file that leaves it out gets maximum). For weighted defuzzifiers, when present, the
   /// activations of one term are first combined with it; when absent every
   /// activation counts on its own (Eq. 9).
   std::optional<SNorm> aggregation = SNorm::maximum;
