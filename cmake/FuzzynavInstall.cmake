@@ -46,6 +46,15 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/rules/"
         COMPONENT fuzzynav_runtime
         FILES_MATCHING PATTERN "*.json")
 
+# The UAV scenarios, two levels below the data directory as in the source tree, so that
+# their "rulebase": "../../rules/uav_avoidance.json" resolves the same way installed.
+if(TARGET fuzzynav_uav)
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/uav/scenarios/"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/fuzzynav/uav/scenarios"
+          COMPONENT fuzzynav_runtime
+          FILES_MATCHING PATTERN "*.json")
+endif()
+
 configure_package_config_file(
   "${CMAKE_CURRENT_LIST_DIR}/fuzzynavConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/fuzzynavConfig.cmake"

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Builds fuzzynav (Release) and shows the `fuzzy` CLI on the example rulebases:
-# `fuzzy check` on every rules/*.json, then `fuzzy eval`, `fuzzy eval --csv` and
-# `fuzzy explain` on a few of them with sample inputs, and `fuzzy surface` SVGs in out/.
+# Builds fuzzynav (Release) and runs the main job: the paper's UAV, flying every shipped
+# scenario in uav/scenarios/ (Figure 9 (a)-(e), a crossing obstacle, a hostile pursuer, a
+# field of obstacles) with `uav-sim`, into out/: per scenario out/NAME/{trajectory.csv,
+# metrics.json, figure.svg}, the avoider's control surfaces, and out/index.html, one page with
+# every figure and the metrics table (also printed here). Then a short tour of the `fuzzy` CLI
+# on the example rulebases (check, eval, eval --csv, explain).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -26,6 +29,23 @@ cmake --preset release
 cmake --build --preset release -j"$jobs"
 
 fuzzy=build/release/fuzzy/tools/fuzzy
+uav_sim=build/release/uav/tools/uav-sim
+
+banner "fuzzy surface: the avoider's control surfaces (and the tipper's) as SVG in out/"
+mkdir -p out
+for output in v dtheta; do
+  fz surface rules/uav_avoidance.json --x d --y alpha --output "$output" \
+    --svg "out/uav_avoidance_${output}.svg"
+done
+fz surface rules/tipper.json --x service --y food --output tip --svg out/tipper_tip.svg
+
+banner "uav-sim: every scenario in uav/scenarios/ into out/"
+scenarios=(uav/scenarios/*.json)
+printf '$ uav-sim %s --out out --figure ... --check\n\n' "${scenarios[*]}"
+"$uav_sim" "${scenarios[@]}" --out out --check \
+  --figure uav_avoidance_v.svg --figure uav_avoidance_dtheta.svg --figure tipper_tip.svg
+echo
+echo "figures: out/NAME/figure.svg; everything on one page: out/index.html"
 
 banner "fuzzy check: every rulebase in rules/"
 shopt -s nullglob
@@ -52,13 +72,5 @@ if [ -f rules/dimmer.json ]; then
   done
   fz explain rules/dimmer.json ambient=0.3
 fi
-
-banner "fuzzy surface: control surfaces as SVG in out/"
-mkdir -p out
-fz surface rules/tipper.json --x service --y food --output tip --svg out/tipper_tip.svg
-for output in v dtheta; do
-  fz surface rules/uav_avoidance.json --x d --y alpha --output "$output" \
-    --svg "out/uav_avoidance_${output}.svg"
-done
 
 banner "demo done"

@@ -1,8 +1,12 @@
 add_library(fuzzynav_uav
+  src/avoider.cpp
   src/dynamics.cpp
   src/obstacle.cpp
   src/path.cpp
+  src/report.cpp
+  src/scenario.cpp
   src/sensor.cpp
+  src/simulation.cpp
   src/tracker.cpp
 )
 add_library(fuzzynav::uav ALIAS fuzzynav_uav)
@@ -17,4 +21,8 @@ target_include_directories(fuzzynav_uav
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fuzzynav_uav PUBLIC fuzzynav::fuzzy Eigen3::Eigen)
+target_link_libraries(fuzzynav_uav PUBLIC fuzzynav::fuzzy Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+
+if(FUZZYNAV_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()

@@ -11,3 +11,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC sees only the new/free pair once inlined.
   target_compile_options(test_sensor PRIVATE -Wno-mismatched-new-delete)
 endif()
+fuzzynav_add_test(test_report test_report.cpp LIBS ${libs} nlohmann_json::nlohmann_json)
+fuzzynav_add_test(test_avoider test_avoider.cpp LIBS ${libs})
+fuzzynav_add_test(test_scenario test_scenario.cpp LIBS ${libs})
+fuzzynav_add_test(test_simulation test_simulation.cpp LIBS ${libs})
+
+# The uav-sim CLI end to end (outputs, located errors, nothing written on bad input).
+if(TARGET uav_sim AND Python3_Interpreter_FOUND)
+  add_test(NAME cli.uav_sim
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_uav_sim.py"
+                   "$<TARGET_FILE:uav_sim>" "${PROJECT_SOURCE_DIR}/uav/scenarios")
+endif()

@@ -187,6 +187,7 @@ void Sensor::sense(const Vec2& position, double heading, std::span<const Obstacl
     const Vec2 r = best.point - position;
     det.alpha = det.d > 0.0 ? wrap_angle(std::atan2(r.y(), r.x()) - heading) : 0.0;
     det.inside = ob.contains(position);
+    det.velocity = ob.velocity();
     if (spec_.range_noise_sd > 0.0) {
       det.d = std::max(0.0, det.d + spec_.range_noise_sd * normal_(rng_));
     }

@@ -42,6 +42,9 @@ struct Detection {
   double alpha = 0.0;
   Vec2 point = Vec2::Zero();  ///< that boundary point, world frame, noise-free
   bool inside = false;        ///< the UAV is inside the obstacle (a collision)
+  /// The obstacle's velocity, world frame, ft/s, noise-free (a tracking sensor's estimate;
+  /// zero for a static obstacle).
+  Vec2 velocity = Vec2::Zero();
 };
 
 /// Range- and field-of-view-limited obstacle detector with optional seeded

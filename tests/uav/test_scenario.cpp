@@ -1,0 +1,184 @@
+// The scenario loader: a shipped file read field by field, the JSON round trip, and bad files
+// rejected with the source name, the JSON pointer and the value.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <variant>
+
+#include <uav/scenario.hpp>
+
+namespace {
+
+const std::filesystem::path k_scenarios =
+    std::filesystem::path(FUZZYNAV_SOURCE_DIR) / "uav" / "scenarios";
+
+// A small valid scenario; the cases below break one thing each.
+const std::string k_valid = R"({
+  "name": "t",
+  "vehicle": {"model": "unicycle"},
+  "path": {"kind": "line", "points": [[0, 0], [500, 0]], "speed": 60},
+  "rulebase": "uav_avoidance.json",
+  "obstacles": [{"shape": {"radius": 20}, "position": [250, 0]}],
+  "duration": 20
+})";
+
+std::string error_of(const std::string& text) {
+  try {
+    (void)uav::scenario_from_json(text, FUZZYNAV_RULES_DIR, "t.json");
+  } catch (const uav::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(Scenario, ReadsAShippedFile) {
+  const uav::ScenarioSpec s = uav::load_scenario(k_scenarios / "fig9c.json");
+  EXPECT_EQ(s.name, "fig9c");
+  EXPECT_EQ(s.model, uav::VehicleModel::paper);
+  EXPECT_EQ(s.path.kind, uav::PathKind::line);
+  ASSERT_EQ(s.path.points.size(), 2u);
+  EXPECT_EQ(s.path.points[1], uav::Vec2(2000, 0));
+  EXPECT_DOUBLE_EQ(s.path.speed, 60.0);
+  // No "start": the path's start, heading and speed.
+  EXPECT_EQ(s.start_position, uav::Vec2(0, 0));
+  EXPECT_DOUBLE_EQ(s.start_heading, 0.0);
+  EXPECT_DOUBLE_EQ(s.start_speed, 60.0);
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  const auto& poly = std::get<uav::PolygonShape>(s.obstacles[0].shape);
+  EXPECT_EQ(poly.vertices.size(), 8u);
+  EXPECT_TRUE(std::holds_alternative<uav::StaticMotion>(s.obstacles[0].motion));
+  EXPECT_DOUBLE_EQ(s.sensor.range, 150.0);
+  EXPECT_DOUBLE_EQ(s.sensor.field_of_view, std::numbers::pi);
+  EXPECT_DOUBLE_EQ(s.step, 0.02);
+  EXPECT_DOUBLE_EQ(s.safety_radius, 10.0);
+  EXPECT_EQ(s.seed, 1u);
+  // The rulebase is resolved against the scenario's directory.
+  EXPECT_TRUE(std::filesystem::exists(s.rulebase)) << s.rulebase;
+}
+
+TEST(Scenario, EveryShippedFileRoundTrips) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(k_scenarios)) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    const uav::ScenarioSpec s = uav::load_scenario(entry.path());
+    const std::string once = uav::scenario_to_json(s);
+    const std::string twice = uav::scenario_to_json(uav::scenario_from_json(once));
+    EXPECT_EQ(once, twice) << entry.path();
+  }
+  EXPECT_GE(files, 8);
+}
+
+TEST(Scenario, AllMotionsAndPathKindsRead) {
+  const std::string text = R"({
+    "path": {"kind": "arc", "centre": [0, 100], "radius": 100, "start_angle": -1.5707963267948966,
+             "sweep": 3.0, "speed": 50},
+    "start": {"position": [1, 2], "heading": 0.5, "speed": 40},
+    "tracker": {"kp": 0.5, "kd": 1.5, "look_ahead": 12},
+    "avoider": {"engage_distance": 120, "release_distance": 130, "escape_speed": 0},
+    "rulebase": "/abs/rules.json",
+    "obstacles": [
+      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "constant-velocity", "velocity": [1, 2]}},
+      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "waypoints", "waypoints": [[1, 1]], "speed": 3, "loop": true}},
+      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "pure-pursuit", "speed": 3, "max_turn_rate": 0.5}},
+      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "proportional-navigation", "speed": 3, "max_turn_rate": 0.5, "navigation_constant": 4}}
+    ],
+    "duration": 10, "seed": 7
+  })";
+  const uav::ScenarioSpec s = uav::scenario_from_json(text, "/base");
+  EXPECT_EQ(s.path.kind, uav::PathKind::arc);
+  EXPECT_DOUBLE_EQ(s.path.sweep, 3.0);
+  EXPECT_EQ(s.start_position, uav::Vec2(1, 2));
+  EXPECT_DOUBLE_EQ(s.tracker.gains.kd, 1.5);
+  EXPECT_DOUBLE_EQ(s.tracker.look_ahead, 12.0);
+  EXPECT_DOUBLE_EQ(s.avoider.release_distance, 130.0);
+  EXPECT_DOUBLE_EQ(s.avoider.escape_speed, 0.0);
+  EXPECT_EQ(s.rulebase, "/abs/rules.json");  // absolute: not resolved against base_dir
+  EXPECT_EQ(std::get<uav::ConstantVelocityMotion>(s.obstacles[0].motion).velocity, uav::Vec2(1, 2));
+  EXPECT_TRUE(std::get<uav::WaypointMotion>(s.obstacles[1].motion).loop);
+  EXPECT_DOUBLE_EQ(std::get<uav::PurePursuitMotion>(s.obstacles[2].motion).max_turn_rate, 0.5);
+  EXPECT_DOUBLE_EQ(
+      std::get<uav::ProportionalNavigationMotion>(s.obstacles[3].motion).navigation_constant, 4.0);
+  EXPECT_EQ(s.seed, 7u);
+}
+
+struct BadCase {
+  const char* from;
+  const char* to;
+  const char* message;  // the whole message
+};
+
+TEST(Scenario, BadFilesNameThePointerAndTheValue) {
+  const BadCase cases[] = {
+      {"\"radius\": 20", "\"radius\": -3",
+       "t.json: /obstacles/0/shape/radius: circle radius must be finite and > 0, got -3"},
+      {"\"radius\": 20", "\"radius\": \"big\"",
+       "t.json: /obstacles/0/shape/radius: expected a number, got \"big\""},
+      {"\"shape\"", "\"shap\"",
+       "t.json: /obstacles/0/shap: unknown key \"shap\" (expected one of: shape, motion, "
+       "position, heading)"},
+      {"\"duration\": 20", "\"duration\": 0",
+       "t.json: /duration: must be positive and finite, got 0"},
+      {"\"duration\": 20", "\"step\": 0.1", "t.json: /: missing required key \"duration\""},
+      {"\"unicycle\"", "\"bicycle\"",
+       "t.json: /vehicle/model: expected \"paper\" or \"unicycle\", got \"bicycle\""},
+      {"[[0, 0], [500, 0]]", "[[0, 0]]",
+       "t.json: /path/points: a line needs exactly 2 points, got 1"},
+      {"[[0, 0], [500, 0]]", "[[0, 0], [0, 0]]",
+       "t.json: /path/points/1: repeats the point before it, [0, 0]: consecutive points must be "
+       "distinct"},
+      {"\"speed\": 60", "\"speed\": 0", "t.json: /path/speed: must be positive and finite, got 0"},
+      {"\"position\": [250, 0]", "\"position\": [250]",
+       "t.json: /obstacles/0/position: expected [x, y], got [250]"},
+      {"\"radius\": 20}", "\"radius\": 20}, \"motion\": {\"type\": \"teleport\"}",
+       "t.json: /obstacles/0/motion/type: expected \"static\", \"constant-velocity\", "
+       "\"waypoints\", \"pure-pursuit\" or \"proportional-navigation\", got \"teleport\""},
+      {"\"duration\": 20", "\"duration\": 20, \"seed\": -1",
+       "t.json: /seed: expected an integer >= 0, got -1"},
+      {"\"duration\": 20", "\"duration\": 20, \"step\": 2",
+       "t.json: /step: must be in (0, 1], got 2"},
+      {"\"name\": \"t\",", "\"name\": \"t\", \"name\": \"u\",", "t.json: duplicate key \"name\""},
+      {"\"unicycle\"", "\"paper\"}, \"start\": {\"position\": [5, 0]",
+       "t.json: /start/position: the paper model starts at the origin (its departure point); "
+       "|p| is, got 5"},
+  };
+  for (const BadCase& c : cases) {
+    EXPECT_EQ(error_of(replaced(k_valid, c.from, c.to)), c.message) << c.to;
+  }
+}
+
+TEST(Scenario, MalformedJsonGivesLineAndColumn) {
+  const std::string msg = error_of(replaced(k_valid, "\"duration\": 20", "\"duration\": 20,"));
+  EXPECT_EQ(msg.rfind("t.json:8:1: malformed JSON", 0), 0u) << msg;
+}
+
+TEST(Scenario, MissingFileIsNamed) {
+  try {
+    (void)uav::load_scenario("/nonexistent/x.json");
+    FAIL();
+  } catch (const uav::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.json: cannot open the scenario file");
+  }
+}
+
+TEST(Scenario, NameDefaultsToTheFileStem) {
+  const auto dir = std::filesystem::temp_directory_path() / "fuzzynav_scenario_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "stem_name.json";
+  std::ofstream(file) << replaced(k_valid, "\"name\": \"t\",", "");
+  EXPECT_EQ(uav::load_scenario(file).name, "stem_name");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,143 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <uav/avoider.hpp>
+#include <uav/dynamics.hpp>
+#include <uav/obstacle.hpp>
+#include <uav/path.hpp>
+#include <uav/sensor.hpp>
+#include <uav/tracker.hpp>
+
+namespace uav {
+
+/// Which vehicle model a scenario flies.
+enum class VehicleModel { paper, unicycle };
+
+/// Who is in control at a sample (docs/uav.md, "Arbitration").
+enum class Mode : std::uint8_t {
+  track,   ///< the tracker, on the path (|cross-track| <= rejoin_tolerance or never left)
+  avoid,   ///< the fuzzy avoider
+  rejoin,  ///< the tracker, bringing the UAV back after an avoidance
+};
+/// "track", "avoid", "rejoin".
+[[nodiscard]] const char* to_string(Mode mode) noexcept;
+
+/// Everything a scenario file describes (docs/uav-scenarios.md).
+struct ScenarioSpec {
+  std::string name;
+  std::string description;
+  VehicleModel model = VehicleModel::unicycle;
+  Autopilot autopilot{};
+  Vec2 start_position = Vec2::Zero();
+  double start_heading = 0.0;  ///< rad (paper model at the origin: its polar angle)
+  double start_speed = 0.0;    ///< ft/s
+  PathSpec path{};
+  TrackerParams tracker{};  ///< hold_time is set to `step` by the simulation
+  SensorSpec sensor{};
+  AvoiderParams avoider{};
+  std::string rulebase;  ///< path of the avoider's rulebase (resolved by the loader)
+  std::vector<ObstacleSpec> obstacles;
+  double duration = 60.0;         ///< s, > 0: the run stops here at the latest
+  double step = 0.02;             ///< s, in (0, 1]
+  double safety_radius = 10.0;    ///< ft, >= 0: the clearance the run must keep
+  double rejoin_tolerance = 5.0;  ///< ft, > 0: |cross-track| counted as back on the path
+  double arrival_radius = 10.0;   ///< ft, > 0: within this of the path's end counts as arrived
+  std::uint64_t seed = 1;         ///< seeds the sensor noise
+  /// Throws uav::Error naming the field (as a JSON pointer) and the value.
+  void validate() const;
+};
+
+/// One logged instant.
+struct Sample {
+  double t = 0.0;                ///< s
+  Vec2 position = Vec2::Zero();  ///< ft
+  double heading = 0.0;          ///< direction of motion, rad in (-pi, pi]
+  double speed = 0.0;            ///< |X'|, ft/s
+  Mode mode = Mode::track;
+  double cross_track = 0.0;    ///< signed distance to the path, ft, + left of travel
+  double nearest = 0.0;        ///< smallest signed distance to any obstacle, ft (inf if none)
+  std::size_t detections = 0;  ///< obstacles the sensor reported
+};
+
+/// The pose of an obstacle at a sample.
+struct ObstaclePose {
+  Vec2 position = Vec2::Zero();
+  double heading = 0.0;
+};
+
+/// One stretch of avoid mode and the rejoin that follows it.
+struct Episode {
+  double start = 0.0;              ///< s, avoider takes control
+  double end = 0.0;                ///< s, control handed back (or end of run)
+  std::optional<double> rejoined;  ///< s, |cross-track| <= tolerance again
+};
+
+/// The numbers a run is judged by (docs/uav.md, "Metrics").
+struct Metrics {
+  bool collision = false;          ///< the UAV was inside an obstacle at some sample
+  double min_clearance = 0.0;      ///< min over samples and obstacles of the signed distance, ft
+  double cross_track_rms = 0.0;    ///< ft, over all samples
+  double cross_track_max = 0.0;    ///< ft, max |cross-track|
+  double path_length_ratio = 0.0;  ///< distance flown / path length
+  std::optional<double> time_to_rejoin;  ///< s, longest end-of-avoidance-to-rejoined time
+  bool rejoined = true;                  ///< every avoidance was followed by a rejoin
+  std::optional<double> arrival_time;    ///< s, first time within arrival_radius of the end
+  double time_avoiding = 0.0;            ///< s in avoid mode
+  std::size_t mode_switches = 0;         ///< changes of mode (chattering shows here)
+  std::size_t avoidances = 0;            ///< episodes
+  double duration = 0.0;                 ///< s simulated
+};
+
+/// A finished run.
+struct Result {
+  std::string name;
+  std::vector<Sample> samples;
+  std::vector<std::vector<ObstaclePose>> obstacle_poses;  ///< [obstacle][sample]
+  std::vector<Episode> episodes;
+  Metrics metrics;
+};
+
+/// Runs a scenario. Deterministic: the same spec (and seed) gives the same result, bit for bit.
+///
+/// Per step of length `step`: sense (sensor heading = course()), arbitrate, command (avoider or
+/// tracker; both saturated by the tracker's limits), log, then advance the UAV (RK4) and the
+/// obstacles. The run stops at `duration` or one step after arrival.
+class Simulation {
+ public:
+  /// Validates the spec, loads the rulebase from spec.rulebase; uav::Error / fuzzy::Error.
+  explicit Simulation(ScenarioSpec spec);
+  /// The same with an avoider built elsewhere (spec.rulebase is then ignored).
+  Simulation(ScenarioSpec spec, Avoider avoider);
+
+  /// Runs from the initial state to the end; each call starts afresh.
+  [[nodiscard]] Result run();
+
+  [[nodiscard]] const ScenarioSpec& spec() const noexcept { return spec_; }
+  [[nodiscard]] const Path& path() const noexcept { return path_; }
+  [[nodiscard]] const Avoider& avoider() const noexcept { return avoider_; }
+
+ private:
+  /// The tracker's command `u`, unless it would turn the UAV toward an obstacle point nearer
+  /// than engage_distance: then the nearest course keeping every such point abeam or behind,
+  /// at the path's speed (docs/uav.md, "Arbitration").
+  [[nodiscard]] Command guard(const State& s, const Command& u,
+                              std::span<const Detection> detections) const;
+
+  ScenarioSpec spec_;
+  Path path_;
+  Tracker tracker_;
+  Avoider avoider_;
+};
+
+/// The metrics of `samples` (and the episodes) for a scenario; used by run() and by tests.
+[[nodiscard]] Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
+                                      const std::vector<Sample>& samples,
+                                      std::vector<Episode>& episodes);
+
+}  // namespace uav

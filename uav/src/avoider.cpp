@@ -1,0 +1,162 @@
+#include <uav/avoider.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include <fuzzy/error.hpp>
+#include <fuzzy/json.hpp>
+
+namespace uav {
+namespace {
+
+std::string field(std::string_view where, std::string_view name) {
+  std::string s(where);
+  s += '/';
+  s += name;
+  return s;
+}
+
+[[noreturn]] void fail(std::string_view where, std::string_view name, std::string_view what,
+                       double value) {
+  std::ostringstream os;
+  os << field(where, name) << ": " << what << ", got " << value;
+  throw Error(os.str());
+}
+
+std::size_t require(std::optional<std::size_t> index, std::string_view kind,
+                    std::string_view name) {
+  if (!index) {
+    throw Error("avoider: the rulebase has no " + std::string(kind) + " variable '" +
+                std::string(name) + "' (it needs inputs d, alpha and outputs v, dtheta)");
+  }
+  return *index;
+}
+
+}  // namespace
+
+void AvoiderParams::validate(std::string_view where) const {
+  if (!std::isfinite(engage_distance) || engage_distance <= 0.0) {
+    fail(where, "engage_distance", "must be finite and > 0", engage_distance);
+  }
+  if (!std::isfinite(release_distance) || release_distance < engage_distance) {
+    fail(where, "release_distance", "must be finite and >= engage_distance", release_distance);
+  }
+  if (!std::isfinite(release_time) || release_time < 0.0) {
+    fail(where, "release_time", "must be finite and >= 0", release_time);
+  }
+  if (!(head_on_band >= 0.0 && head_on_band <= std::numbers::pi / 4.0)) {
+    fail(where, "head_on_band", "must be in [0, pi/4]", head_on_band);
+  }
+  if (!std::isfinite(weight_floor) || weight_floor <= 0.0) {
+    fail(where, "weight_floor", "must be finite and > 0", weight_floor);
+  }
+  if (!std::isfinite(escape_speed) || escape_speed < 0.0) {
+    fail(where, "escape_speed", "must be finite and >= 0", escape_speed);
+  }
+}
+
+Avoider::Avoider(std::shared_ptr<const fuzzy::Engine> engine, const AvoiderParams& params)
+    : engine_(std::move(engine)), params_(params) {
+  if (!engine_) throw Error("avoider: no engine");
+  params_.validate();
+  d_ = require(engine_->input_index("d"), "input", "d");
+  alpha_ = require(engine_->input_index("alpha"), "input", "alpha");
+  v_ = require(engine_->output_index("v"), "output", "v");
+  dtheta_ = require(engine_->output_index("dtheta"), "output", "dtheta");
+  if (engine_->input_count() != 2) {
+    throw Error("avoider: the rulebase must have exactly the inputs d and alpha, it has " +
+                std::to_string(engine_->input_count()));
+  }
+}
+
+Avoider Avoider::load(const std::filesystem::path& rulebase, const AvoiderParams& params) {
+  return Avoider(std::make_shared<const fuzzy::Engine>(fuzzy::load_json(rulebase)), params);
+}
+
+AvoidanceDecision Avoider::command(double d, double alpha) const noexcept {
+  std::array<double, 2> in{};
+  in[d_] = d;
+  in[alpha_] = wrap_angle(alpha);
+  // Outputs beyond v and dtheta are computed and dropped; 16 covers any sensible rulebase
+  // without allocating, larger ones are evaluated into the first 16 only if they fit.
+  std::array<double, 16> out{};
+  const std::size_t n = engine_->output_count();
+  AvoidanceDecision r;
+  if (n > out.size()) return r;  // cannot evaluate without allocating: invalid
+  engine_->evaluate(in, std::span<double>(out.data(), n));
+  r.speed = out[v_];
+  r.heading_change = out[dtheta_];
+  r.valid = std::isfinite(r.speed) && std::isfinite(r.heading_change);
+  return r;
+}
+
+double Avoider::relative_bearing(const Detection& detection, const Vec2& own_velocity) noexcept {
+  if (detection.velocity.x() == 0.0 && detection.velocity.y() == 0.0) return detection.alpha;
+  // alpha was measured from the heading h: the line of sight is at h + alpha. Measured from
+  // the relative velocity w instead, the bearing is alpha + h - atan2(w); h is the direction
+  // of own_velocity (the sensor looks along the course).
+  const Vec2 w = own_velocity - detection.velocity;
+  if (w.squaredNorm() == 0.0 || own_velocity.squaredNorm() == 0.0) return detection.alpha;
+  const double h = std::atan2(own_velocity.y(), own_velocity.x());
+  return wrap_angle(detection.alpha + h - std::atan2(w.y(), w.x()));
+}
+
+bool Avoider::closing(const Detection& detection, const Vec2& own_velocity) noexcept {
+  if (detection.velocity.x() == 0.0 && detection.velocity.y() == 0.0) return false;
+  // Line of sight from the UAV to the point: at the course plus alpha.
+  const double h =
+      own_velocity.squaredNorm() > 0.0 ? std::atan2(own_velocity.y(), own_velocity.x()) : 0.0;
+  const double los = h + detection.alpha;
+  return detection.velocity.x() * std::cos(los) + detection.velocity.y() * std::sin(los) < 0.0;
+}
+
+AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const Vec2& own_velocity) {
+  AvoidanceDecision best;
+  if (detections.empty()) return best;
+  double speed = std::numeric_limits<double>::infinity();
+  double weighted = 0.0;
+  double total = 0.0;
+  double heaviest = -1.0;
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const Detection& det = detections[i];
+    if (det.obstacle >= side_.size()) side_.resize(det.obstacle + 1, 0);
+    signed char& side = side_[det.obstacle];
+    double alpha = relative_bearing(det, own_velocity);
+    if (std::abs(alpha) <= params_.head_on_band) {
+      // Near the nose: keep the side chosen before; exactly ahead counts as left.
+      if (side == 0) side = alpha < 0.0 ? -1 : 1;
+      const double magnitude = std::max(std::abs(alpha), 1e-9);
+      alpha = side > 0 ? magnitude : -magnitude;
+    } else {
+      side = alpha < 0.0 ? -1 : 1;
+    }
+    const AvoidanceDecision one = command(det.d, alpha);
+    if (!one.valid) continue;
+    const double w = 1.0 / std::pow(std::max(det.d, params_.weight_floor), 2);
+    speed = std::min(
+        speed, closing(det, own_velocity) ? std::max(one.speed, params_.escape_speed) : one.speed);
+    weighted += w * one.heading_change;
+    total += w;
+    if (w > heaviest) {
+      heaviest = w;
+      best.dominant = i;
+    }
+  }
+  if (total <= 0.0) return AvoidanceDecision{};
+  best.speed = speed;
+  best.heading_change = weighted / total;
+  best.valid = true;
+  return best;
+}
+
+void Avoider::reset() noexcept {
+  std::fill(side_.begin(), side_.end(), static_cast<signed char>(0));
+}
+
+}  // namespace uav

@@ -1,0 +1,1090 @@
+// Run figures (SVG), trajectory CSV, metrics JSON and the HTML index page.
+#include <uav/report.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <locale>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include <uav/error.hpp>
+
+namespace uav {
+namespace {
+
+constexpr double k_pi = std::numbers::pi;
+constexpr double k_inf = std::numeric_limits<double>::infinity();
+
+// ---- text ------------------------------------------------------------------------------
+
+// `s` with invalid UTF-8 bytes replaced by '?' and control characters (which XML 1.0 forbids)
+// by spaces.
+std::string sanitize_utf8(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      out += (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f ? ' ' : s[i];
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned min = 0;
+    if ((c & 0xe0) == 0xc0) {
+      len = 2;
+      min = 0x80;
+    } else if ((c & 0xf0) == 0xe0) {
+      len = 3;
+      min = 0x800;
+    } else if ((c & 0xf8) == 0xf0) {
+      len = 4;
+      min = 0x10000;
+    }
+    bool ok = len > 0 && i + len <= s.size();
+    unsigned cp = len == 2 ? (c & 0x1fu) : len == 3 ? (c & 0x0fu) : (c & 0x07u);
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + k]);
+      ok = (cc & 0xc0) == 0x80;
+      cp = (cp << 6) | (cc & 0x3fu);
+    }
+    ok = ok && cp >= min && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) && cp != 0xfffe &&
+         cp != 0xffff;
+    if (ok) {
+      out.append(s.substr(i, len));
+      i += len;
+    } else {
+      out += '?';
+      ++i;
+    }
+  }
+  return out;
+}
+
+// Escaped for XML/HTML text and attribute values (after sanitize_utf8).
+std::string escape(std::string_view raw) {
+  const std::string s = sanitize_utf8(raw);
+  std::string out;
+  out.reserve(s.size() + 8);
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Percent-encoding of a relative URL: everything but unreserved characters and '/'.
+std::string url_encode(std::string_view s) {
+  constexpr std::string_view hex = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || (u >= '0' && u <= '9') || c == '-' ||
+        c == '.' || c == '_' || c == '~' || c == '/') {
+      out += c;
+    } else {
+      out += '%';
+      out += hex[u >> 4];
+      out += hex[u & 0x0f];
+    }
+  }
+  return out;
+}
+
+// Number of code points (for text width estimates).
+std::size_t utf8_length(std::string_view s) {
+  return static_cast<std::size_t>(std::count_if(
+      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xc0) != 0x80; }));
+}
+
+// Greedy word wrap to lines of at most `width` code points; at most `max_lines` lines, the
+// last one ending in an ellipsis when text was dropped.
+std::vector<std::string> wrap(std::string_view text, std::size_t width, std::size_t max_lines) {
+  std::vector<std::string> lines;
+  std::string line;
+  bool dropped = false;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\n' || text[i] == '\t')) ++i;
+    std::size_t j = i;
+    while (j < text.size() && text[j] != ' ' && text[j] != '\n' && text[j] != '\t') ++j;
+    if (j == i) break;
+    const std::string_view word = text.substr(i, j - i);
+    i = j;
+    if (!line.empty() && utf8_length(line) + 1 + utf8_length(word) > width) {
+      if (lines.size() + 1 == max_lines) {
+        dropped = true;
+        break;
+      }
+      lines.push_back(line);
+      line.clear();
+    }
+    if (!line.empty()) line += ' ';
+    line += word;
+  }
+  if (!line.empty()) {
+    if (dropped) line += " \xe2\x80\xa6";
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+// ---- numbers ---------------------------------------------------------------------------
+
+std::string to_chars_string(double v, std::chars_format fmt, int precision) {
+  std::array<char, 64> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, fmt, precision);
+  return std::string(buf.data(), r.ptr);
+}
+
+// Shortest representation that reads back to the same double (finite `v`).
+std::string shortest(double v) {
+  std::array<char, 64> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), r.ptr);
+}
+
+// A drawing coordinate (px): finite, clamped, two decimals, no trailing zeros, no "-0".
+std::string px(double v) {
+  if (!std::isfinite(v)) v = 0.0;
+  v = std::clamp(v, -1e7, 1e7);
+  std::string s = to_chars_string(v, std::chars_format::fixed, 2);
+  if (s.find('.') != std::string::npos) {
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+// A number for people to read: fixed `decimals`, "n/a" when not finite.
+std::string readable(double v, int decimals = 2) {
+  if (!std::isfinite(v)) return "n/a";
+  if (std::abs(v) >= 1e9) return to_chars_string(v, std::chars_format::general, 4);
+  std::string s = to_chars_string(v, std::chars_format::fixed, decimals);
+  if (s.find_first_not_of("-0.") == std::string::npos) s = decimals > 0 ? "0." : "0";
+  if (s == "0.") s += std::string(static_cast<std::size_t>(decimals), '0');
+  return s;
+}
+
+// ---- geometry --------------------------------------------------------------------------
+
+bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+double finite_or(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+
+struct Box {
+  double xmin = k_inf, xmax = -k_inf, ymin = k_inf, ymax = -k_inf;
+  void add(const Vec2& p) {
+    if (!finite(p)) return;
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y());
+    ymax = std::max(ymax, p.y());
+  }
+  void add_disc(const Vec2& c, double r) {
+    r = std::max(0.0, finite_or(r, 0.0));
+    add(c - Vec2(r, r));
+    add(c + Vec2(r, r));
+  }
+  [[nodiscard]] bool empty() const { return !(xmin <= xmax && ymin <= ymax); }
+};
+
+// The body-frame vertices rotated by the pose heading and moved to its position.
+std::vector<Vec2> world_polygon(const PolygonShape& shape, const ObstaclePose& pose) {
+  const double c = std::cos(pose.heading);
+  const double s = std::sin(pose.heading);
+  std::vector<Vec2> out;
+  out.reserve(shape.vertices.size());
+  for (const Vec2& v : shape.vertices) {
+    out.emplace_back(pose.position.x() + c * v.x() - s * v.y(),
+                     pose.position.y() + s * v.x() + c * v.y());
+  }
+  return out;
+}
+
+// Vertices of the planned path: polyline legs by their end points, arcs by ~64 points per pi.
+std::vector<Vec2> path_points(const Path& path) {
+  std::vector<Vec2> pts;
+  auto push = [&pts](const Vec2& p) {
+    if (pts.empty() || (pts.back() - p).norm() > 1e-9 * (1.0 + p.norm())) pts.push_back(p);
+  };
+  for (const detail::PathSegment& seg : path.segments()) {
+    if (!seg.is_arc) {
+      push(seg.start);
+      push(seg.start + seg.direction * seg.length);
+      continue;
+    }
+    const double sweep = seg.radius > 0.0 ? seg.length / seg.radius : 0.0;
+    const double pieces = std::clamp(std::ceil(64.0 * sweep / k_pi), 2.0, 20000.0);
+    const auto n = static_cast<int>(finite_or(pieces, 2.0));
+    for (int j = 0; j <= n; ++j) {
+      const double a = seg.start_angle + seg.turn * sweep * j / n;
+      push(seg.centre + seg.radius * Vec2(std::cos(a), std::sin(a)));
+    }
+  }
+  return pts;
+}
+
+// `k` indices spread evenly over [0, n - 1] (n >= 1, k >= 1), both ends included for k >= 2.
+std::vector<std::size_t> spread(std::size_t n, std::size_t k) {
+  std::vector<std::size_t> idx;
+  if (n == 0 || k == 0) return idx;
+  if (k == 1) return {(n - 1) / 2};
+  for (std::size_t i = 0; i < k; ++i) {
+    const double x =
+        static_cast<double>(i) * static_cast<double>(n - 1) / static_cast<double>(k - 1);
+    idx.push_back(static_cast<std::size_t>(std::lround(x)));
+  }
+  return idx;
+}
+
+// At most `max_points` of `pts`, evenly spaced, first and last kept.
+std::vector<Vec2> decimate(const std::vector<Vec2>& pts, std::size_t max_points) {
+  if (pts.size() <= max_points) return pts;
+  std::vector<Vec2> out;
+  for (const std::size_t i : spread(pts.size(), max_points)) out.push_back(pts[i]);
+  return out;
+}
+
+// The 1-2-5 step nearest above `raw` (> 0).
+double nice_step(double raw) {
+  if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double norm = raw / mag;
+  const double m = norm <= 1.0 ? 1.0 : norm <= 2.0 ? 2.0 : norm <= 5.0 ? 5.0 : 10.0;
+  return m * mag;
+}
+
+// Tick values k * step within [lo, hi] (at most 200).
+std::vector<double> ticks(double lo, double hi, double step) {
+  std::vector<double> out;
+  const double first = std::ceil(lo / step - 1e-9);
+  for (int i = 0; i < 200; ++i) {
+    const double v = (first + i) * step;
+    if (v > hi + 1e-9 * step) break;
+    out.push_back(std::abs(v) < 1e-9 * step ? 0.0 : v);
+  }
+  return out;
+}
+
+// Ticks of an axis: the 1-2-5 step giving about 85 px between ticks, smaller if that
+// leaves fewer than four.
+std::vector<double> axis_ticks(double lo, double hi, double scale, double& step) {
+  step = nice_step(85.0 / scale);
+  std::vector<double> t = ticks(lo, hi, step);
+  for (int i = 0; i < 6 && t.size() < 4; ++i) {
+    const double mag = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    const double m = std::round(step / mag);
+    step = m <= 1.0 ? 0.5 * mag : m <= 2.0 ? mag : m <= 5.0 ? 2.0 * mag : 5.0 * mag;
+    t = ticks(lo, hi, step);
+  }
+  return t;
+}
+
+std::string tick_label(double v, double step) {
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return readable(v, std::clamp(decimals, 0, 12));
+}
+
+// ---- the figure ------------------------------------------------------------------------
+
+// Data (ft) to drawing (px), y up.
+struct Frame {
+  double xmin = 0.0, ymax = 0.0, scale = 1.0, left = 0.0, top = 0.0;
+  [[nodiscard]] double x(double v) const { return left + (v - xmin) * scale; }
+  [[nodiscard]] double y(double v) const { return top + (ymax - v) * scale; }
+  [[nodiscard]] std::string pt(const Vec2& p) const { return px(x(p.x())) + "," + px(y(p.y())); }
+};
+
+std::string points_attr(const Frame& f, const std::vector<Vec2>& pts) {
+  std::string s;
+  for (const Vec2& p : pts) {
+    if (!finite(p)) continue;
+    if (!s.empty()) s += ' ';
+    s += f.pt(p);
+  }
+  return s;
+}
+
+constexpr const char* k_track_colour = "#1f77b4";
+constexpr const char* k_avoid_colour = "#d62728";
+constexpr const char* k_rejoin_colour = "#2ca02c";
+constexpr const char* k_path_colour = "#7f7f7f";
+constexpr const char* k_obstacle_fill = "#f4a9a8";
+constexpr const char* k_obstacle_edge = "#a8322d";
+constexpr const char* k_sensor_colour = "#9467bd";
+constexpr const char* k_safety_colour = "#555555";
+constexpr double k_char_px = 6.6;  // average advance of an 11 px sans-serif glyph
+
+const char* mode_colour(Mode m) {
+  switch (m) {
+    case Mode::avoid:
+      return k_avoid_colour;
+    case Mode::rejoin:
+      return k_rejoin_colour;
+    case Mode::track:
+      break;
+  }
+  return k_track_colour;
+}
+
+// The poses of obstacle `i`: the logged ones, or its initial pose when none were logged.
+std::vector<ObstaclePose> poses_of(const ScenarioSpec& spec, const Result& result, std::size_t i) {
+  if (i < result.obstacle_poses.size() && !result.obstacle_poses[i].empty()) {
+    return result.obstacle_poses[i];
+  }
+  return {ObstaclePose{spec.obstacles[i].position, spec.obstacles[i].heading}};
+}
+
+bool moves(const std::vector<ObstaclePose>& poses) {
+  const ObstaclePose& p0 = poses.front();
+  return std::any_of(poses.begin(), poses.end(), [&p0](const ObstaclePose& p) {
+    return (p.position - p0.position).norm() > 1e-9 * (1.0 + p0.position.norm()) ||
+           std::abs(wrap_angle(p.heading - p0.heading)) > 1e-12;
+  });
+}
+
+// The samples that get a sensor footprint.
+std::vector<std::size_t> sensor_instants(const Result& result, int count) {
+  std::vector<std::size_t> pool;
+  for (std::size_t i = 0; i < result.samples.size(); ++i) {
+    if (result.samples[i].mode == Mode::avoid) pool.push_back(i);
+  }
+  if (pool.empty()) {
+    for (std::size_t i = 0; i < result.samples.size(); ++i) pool.push_back(i);
+  }
+  std::vector<std::size_t> out;
+  if (count <= 0) return out;
+  const std::size_t k = std::min(pool.size(), static_cast<std::size_t>(count));
+  for (const std::size_t j : spread(pool.size(), k)) out.push_back(pool[j]);
+  return out;
+}
+
+struct LegendEntry {
+  enum class Kind { line, patch, circle_marker, square_marker, cross_marker };
+  Kind kind = Kind::line;
+  std::string label;
+  std::string colour;
+  std::string dash;  // for lines
+  double width = 2.0;
+};
+
+void draw_swatch(std::ostringstream& o, const LegendEntry& e, double x, double y) {
+  using Kind = LegendEntry::Kind;
+  switch (e.kind) {
+    case Kind::line:
+      o << "<line x1=\"" << px(x) << "\" y1=\"" << px(y) << "\" x2=\"" << px(x + 24) << "\" y2=\""
+        << px(y) << "\" stroke=\"" << e.colour << "\" stroke-width=\"" << px(e.width) << '"';
+      if (!e.dash.empty()) o << " stroke-dasharray=\"" << e.dash << '"';
+      o << "/>\n";
+      break;
+    case Kind::patch:
+      o << "<rect x=\"" << px(x + 2) << "\" y=\"" << px(y - 5) << "\" width=\"20\" height=\"10\" "
+        << e.colour << "/>\n";
+      break;
+    case Kind::circle_marker:
+      o << "<circle cx=\"" << px(x + 12) << "\" cy=\"" << px(y)
+        << "\" r=\"4.5\" fill=\"#ffffff\" stroke=\"#222222\" stroke-width=\"1.5\"/>\n";
+      break;
+    case Kind::square_marker:
+      o << "<rect x=\"" << px(x + 8) << "\" y=\"" << px(y - 4)
+        << "\" width=\"8\" height=\"8\" fill=\"#222222\"/>\n";
+      break;
+    case Kind::cross_marker:
+      o << "<path d=\"M" << px(x + 7) << ',' << px(y - 5) << " L" << px(x + 17) << ',' << px(y + 5)
+        << " M" << px(x + 7) << ',' << px(y + 5) << " L" << px(x + 17) << ',' << px(y - 5)
+        << "\" stroke=\"#222222\" stroke-width=\"2\" fill=\"none\"/>\n";
+      break;
+  }
+}
+
+// The caption: the main metrics, in lines of at most `width` code points broken between items.
+std::vector<std::string> caption_lines(const ScenarioSpec& spec, const Result& result,
+                                       std::size_t width) {
+  const Metrics& m = result.metrics;
+  std::vector<std::string> items;
+  items.push_back(std::string("collision: ") + (m.collision ? "YES" : "no"));
+  items.push_back("min clearance " +
+                  (std::isinf(m.min_clearance) && m.min_clearance > 0
+                       ? std::string("none (no obstacle)")
+                       : readable(m.min_clearance) + " ft") +
+                  " (safety radius " + readable(spec.safety_radius) + " ft)");
+  items.push_back("cross-track RMS " + readable(m.cross_track_rms) + " ft, max " +
+                  readable(m.cross_track_max) + " ft");
+  items.push_back("time avoiding " + readable(m.time_avoiding) + " s");
+  items.push_back("arrival " + (m.arrival_time ? readable(*m.arrival_time) + " s" : "not reached"));
+  const std::string sep = " \xc2\xb7 ";
+  std::vector<std::string> lines;
+  for (const std::string& item : items) {
+    if (!lines.empty() && utf8_length(lines.back()) + 3 + item.size() <= width) {
+      lines.back() += sep + item;
+    } else {
+      lines.push_back(item);
+    }
+  }
+  return lines;
+}
+
+}  // namespace
+
+std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Result& result,
+                           const FigureOptions& options) {
+  const auto& samples = result.samples;
+  const std::size_t n_obstacles = spec.obstacles.size();
+  const double safety = std::max(0.0, finite_or(spec.safety_radius, 0.0));
+
+  // ---- what is drawn, and its bounding box
+  Box box;
+  const std::vector<Vec2> planned = path_points(path);
+  for (const Vec2& p : planned) box.add(p);
+  for (const Sample& s : samples) box.add(s.position);
+
+  std::vector<std::vector<ObstaclePose>> poses(n_obstacles);
+  std::vector<bool> moving(n_obstacles, false);
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
+    poses[i] = poses_of(spec, result, i);
+    moving[i] = moves(poses[i]);
+    const ShapeSpec& shape = spec.obstacles[i].shape;
+    if (const auto* c = std::get_if<CircleShape>(&shape)) {
+      for (const ObstaclePose& p : poses[i]) box.add_disc(p.position, c->radius);
+      box.add_disc(poses[i].front().position, c->radius + safety);
+    } else if (const auto* poly = std::get_if<PolygonShape>(&shape)) {
+      for (const ObstaclePose& p : poses[i]) {
+        for (const Vec2& v : world_polygon(*poly, p)) box.add(v);
+      }
+      for (const Vec2& v : world_polygon(*poly, poses[i].front())) box.add_disc(v, safety);
+    }
+  }
+
+  const double range = finite_or(spec.sensor.range, 0.0);
+  const double fov = std::clamp(finite_or(spec.sensor.field_of_view, 0.0), 0.0, 2.0 * k_pi);
+  const bool full_disc = fov >= 2.0 * k_pi - 1e-9;
+  std::vector<std::size_t> footprints;
+  if (range > 0.0 && fov > 0.0) footprints = sensor_instants(result, options.sensor_snapshots);
+  for (const std::size_t i : footprints) {
+    const Sample& s = samples[i];
+    box.add(s.position);
+    if (full_disc) {
+      box.add_disc(s.position, range);
+      continue;
+    }
+    for (int j = 0; j <= 32; ++j) {
+      const double a = s.heading - fov / 2.0 + fov * j / 32.0;
+      box.add(s.position + range * Vec2(std::cos(a), std::sin(a)));
+    }
+  }
+  if (box.empty()) box = Box{-1.0, 1.0, -1.0, 1.0};
+
+  // ---- limits: 5% margin, at least 1 ft, aspect ratio kept within [0.3, 1.2]
+  double xspan = std::max(box.xmax - box.xmin, 1.0);
+  double yspan = std::max(box.ymax - box.ymin, 1.0);
+  double xmid = 0.5 * (box.xmin + box.xmax);
+  double ymid = 0.5 * (box.ymin + box.ymax);
+  xspan *= 1.1;
+  yspan *= 1.1;
+  yspan = std::max(yspan, 0.3 * xspan);
+  xspan = std::max(xspan, yspan / 1.2);
+  if (!std::isfinite(xspan) || !std::isfinite(yspan) || !std::isfinite(xmid) ||
+      !std::isfinite(ymid)) {
+    xspan = yspan = 2.0;
+    xmid = ymid = 0.0;
+  }
+  const double xmin = xmid - 0.5 * xspan;
+  const double xmax = xmid + 0.5 * xspan;
+  const double ymin = ymid - 0.5 * yspan;
+  const double ymax = ymid + 0.5 * yspan;
+
+  // ---- layout (px)
+  const double width = std::clamp(static_cast<double>(options.width), 300.0, 20000.0);
+  const double right = 24.0;
+  double left = 72.0;
+  double scale = 1.0;
+  double xstep = 1.0;
+  double ystep = 1.0;
+  std::vector<double> xticks, yticks;
+  for (int pass = 0; pass < 2; ++pass) {
+    scale = (width - left - right) / xspan;
+    xticks = axis_ticks(xmin, xmax, scale, xstep);
+    yticks = axis_ticks(ymin, ymax, scale, ystep);
+    std::size_t longest = 1;
+    for (const double v : yticks) longest = std::max(longest, tick_label(v, ystep).size());
+    left = 38.0 + static_cast<double>(longest) * k_char_px + 8.0;
+  }
+  const double plot_w = width - left - right;
+  scale = plot_w / xspan;
+  const double plot_h = yspan * scale;
+
+  // Glyph advances of the 12 px description and the 11.5 px caption, about 0.52 em.
+  const auto chars_per_line = [width](double char_px) {
+    return static_cast<std::size_t>(std::max(20.0, (width - 40.0) / char_px));
+  };
+  const std::string title = spec.name.empty() ? result.name : spec.name;
+  const std::vector<std::string> desc = wrap(spec.description, chars_per_line(6.3), 3);
+  const double top = 40.0 + 16.0 * static_cast<double>(desc.size()) + 8.0;
+  const Frame f{xmin, ymax, scale, left, top};
+  const double bottom = top + plot_h;
+
+  // ---- the legend
+  bool any_moving = std::any_of(moving.begin(), moving.end(), [](bool b) { return b; });
+  std::vector<LegendEntry> legend;
+  using Kind = LegendEntry::Kind;
+  legend.push_back({Kind::line, "planned path", k_path_colour, "7 5", 1.5});
+  legend.push_back({Kind::line, "track", k_track_colour, "", 2.0});
+  legend.push_back({Kind::line, "avoid", k_avoid_colour, "", 2.0});
+  legend.push_back({Kind::line, "rejoin", k_rejoin_colour, "", 2.0});
+  if (n_obstacles > 0) {
+    legend.push_back({Kind::patch, "obstacle",
+                      std::string("fill=\"") + k_obstacle_fill + "\" stroke=\"" + k_obstacle_edge +
+                          "\" stroke-width=\"1\"",
+                      "", 1.0});
+    if (safety > 0.0) {
+      legend.push_back({Kind::line, "safety radius", k_safety_colour, "2 2.5", 1.0});
+    }
+  }
+  if (any_moving) legend.push_back({Kind::line, "obstacle trail", k_obstacle_edge, "5 4", 1.2});
+  if (!footprints.empty()) {
+    legend.push_back({Kind::patch, "sensor footprint",
+                      std::string("fill=\"") + k_sensor_colour +
+                          "\" fill-opacity=\"0.15\" stroke=\"" + k_sensor_colour +
+                          "\" stroke-opacity=\"0.6\" stroke-width=\"0.8\"",
+                      "", 1.0});
+  }
+  if (!samples.empty()) {
+    legend.push_back({Kind::circle_marker, "start", "", "", 1.0});
+    legend.push_back({Kind::square_marker, "end", "", "", 1.0});
+  }
+  legend.push_back({Kind::cross_marker, "path end", "", "", 1.0});
+
+  struct Placed {
+    std::size_t entry;
+    double x;
+    std::size_t row;
+  };
+  std::vector<Placed> placed;
+  std::size_t rows = 1;
+  double legend_w = 0.0;
+  {
+    const double max_w = plot_w - 16.0;
+    double x = 0.0;
+    for (std::size_t i = 0; i < legend.size(); ++i) {
+      const double w = 30.0 + static_cast<double>(utf8_length(legend[i].label)) * k_char_px;
+      if (x > 0.0 && x + w > max_w) {
+        ++rows;
+        x = 0.0;
+      }
+      placed.push_back({i, x, rows - 1});
+      x += w + 14.0;
+      legend_w = std::max(legend_w, x - 14.0);
+    }
+  }
+  const double legend_top = bottom + 50.0;
+  const double legend_h = 18.0 * static_cast<double>(rows) + 10.0;
+  const double legend_left = left + 0.5 * (plot_w - legend_w - 16.0);
+
+  std::vector<std::string> caption;
+  if (options.metrics_caption) caption = caption_lines(spec, result, chars_per_line(6.0));
+  const double caption_top = legend_top + legend_h + 20.0;
+  const double height = caption_top + 15.0 * static_cast<double>(caption.size()) + 6.0;
+
+  // ---- output
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << px(width)
+    << "\" height=\"" << px(height) << "\" viewBox=\"0 0 " << px(width) << ' ' << px(height)
+    << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+  o << "<title>" << escape(title) << "</title>\n";
+  o << "<defs>\n<clipPath id=\"plot-area\"><rect x=\"" << px(left) << "\" y=\"" << px(top)
+    << "\" width=\"" << px(plot_w) << "\" height=\"" << px(plot_h) << "\"/></clipPath>\n";
+  // Safety outlines of polygons: every curve at distance `safety` from an edge or a vertex,
+  // masked by the region nearer than that (less a pixel): what remains is the exact outline
+  // of the polygon grown by the safety radius, concave polygons included.
+  std::vector<std::size_t> masked;
+  for (std::size_t i = 0; i < n_obstacles && safety > 0.0; ++i) {
+    const auto* poly = std::get_if<PolygonShape>(&spec.obstacles[i].shape);
+    if (poly == nullptr) continue;
+    const double stroke = 2.0 * safety * scale - 1.5;
+    o << "<mask id=\"safety-mask-" << i
+      << "\" maskUnits=\"userSpaceOnUse\" x=\"0\" y=\"0\" width=\"" << px(width) << "\" height=\""
+      << px(height) << "\"><rect x=\"0\" y=\"0\" width=\"" << px(width) << "\" height=\""
+      << px(height) << "\" fill=\"#ffffff\"/><polygon points=\""
+      << points_attr(f, world_polygon(*poly, poses[i].front())) << "\" fill=\"#000000\"";
+    if (stroke > 0.0) {
+      o << " stroke=\"#000000\" stroke-width=\"" << px(stroke) << "\" stroke-linejoin=\"round\"";
+    }
+    o << "/></mask>\n";
+    masked.push_back(i);
+  }
+  o << "</defs>\n";
+  o << "<rect x=\"0\" y=\"0\" width=\"" << px(width) << "\" height=\"" << px(height)
+    << "\" fill=\"#ffffff\"/>\n";
+
+  // Title and description.
+  o << "<text x=\"" << px(width / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\" "
+    << "font-weight=\"bold\" fill=\"#111111\">" << escape(title) << "</text>\n";
+  for (std::size_t k = 0; k < desc.size(); ++k) {
+    o << "<text x=\"" << px(width / 2) << "\" y=\"" << px(44.0 + 16.0 * static_cast<double>(k))
+      << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#444444\">" << escape(desc[k])
+      << "</text>\n";
+  }
+
+  // Grid.
+  o << "<g class=\"grid\" stroke=\"#e6e6e6\" stroke-width=\"0.8\">\n";
+  for (const double v : xticks) {
+    o << "<line x1=\"" << px(f.x(v)) << "\" y1=\"" << px(top) << "\" x2=\"" << px(f.x(v))
+      << "\" y2=\"" << px(bottom) << "\"/>\n";
+  }
+  for (const double v : yticks) {
+    o << "<line x1=\"" << px(left) << "\" y1=\"" << px(f.y(v)) << "\" x2=\"" << px(left + plot_w)
+      << "\" y2=\"" << px(f.y(v)) << "\"/>\n";
+  }
+  o << "</g>\n";
+
+  o << "<g clip-path=\"url(#plot-area)\">\n";
+
+  // Sensor footprints.
+  for (const std::size_t i : footprints) {
+    const Sample& s = samples[i];
+    if (!finite(s.position)) continue;
+    const double cx = f.x(s.position.x());
+    const double cy = f.y(s.position.y());
+    const double r = range * scale;
+    o << "<";
+    if (full_disc) {
+      o << "circle class=\"sensor\" cx=\"" << px(cx) << "\" cy=\"" << px(cy) << "\" r=\"" << px(r)
+        << '"';
+    } else {
+      const double h = finite_or(s.heading, 0.0);
+      const double a0 = h - fov / 2.0;
+      const double a1 = h + fov / 2.0;
+      // y is flipped: counter-clockwise in the data is sweep-flag 0 on the page.
+      o << "path class=\"sensor\" d=\"M" << px(cx) << ',' << px(cy) << " L"
+        << px(cx + r * std::cos(a0)) << ',' << px(cy - r * std::sin(a0)) << " A" << px(r) << ','
+        << px(r) << " 0 " << (fov > k_pi ? 1 : 0) << " 0 " << px(cx + r * std::cos(a1)) << ','
+        << px(cy - r * std::sin(a1)) << " Z\"";
+    }
+    o << " fill=\"" << k_sensor_colour << "\" fill-opacity=\"0.1\" stroke=\"" << k_sensor_colour
+      << "\" stroke-opacity=\"0.5\" stroke-width=\"0.8\"/>\n";
+  }
+
+  // Safety outlines at the first pose.
+  for (std::size_t i = 0; i < n_obstacles && safety > 0.0; ++i) {
+    const ShapeSpec& shape = spec.obstacles[i].shape;
+    const Vec2 c0 = poses[i].front().position;
+    if (const auto* c = std::get_if<CircleShape>(&shape)) {
+      if (!finite(c0)) continue;
+      o << "<circle class=\"safety\" cx=\"" << px(f.x(c0.x())) << "\" cy=\"" << px(f.y(c0.y()))
+        << "\" r=\"" << px((std::max(0.0, finite_or(c->radius, 0.0)) + safety) * scale)
+        << "\" fill=\"none\" stroke=\"" << k_safety_colour
+        << "\" stroke-width=\"0.9\" stroke-dasharray=\"2 2.5\"/>\n";
+      continue;
+    }
+    const auto* poly = std::get_if<PolygonShape>(&shape);
+    if (poly == nullptr) continue;
+    const std::vector<Vec2> v = world_polygon(*poly, poses[i].front());
+    o << "<g class=\"safety\" mask=\"url(#safety-mask-" << i << ")\" fill=\"none\" stroke=\""
+      << k_safety_colour << "\" stroke-width=\"0.9\" stroke-dasharray=\"2 2.5\">\n<path d=\"";
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const Vec2& a = v[k];
+      const Vec2& b = v[(k + 1) % v.size()];
+      const Vec2 d = b - a;
+      const double len = d.norm();
+      if (!(len > 0.0) || !finite(a) || !finite(b)) continue;
+      const Vec2 nrm = Vec2(-d.y(), d.x()) * (safety / len);
+      for (const double side : {1.0, -1.0}) {
+        o << 'M' << f.pt(a + side * nrm) << " L" << f.pt(b + side * nrm) << ' ';
+      }
+    }
+    o << "\"/>\n";
+    for (const Vec2& a : v) {
+      if (!finite(a)) continue;
+      o << "<circle cx=\"" << px(f.x(a.x())) << "\" cy=\"" << px(f.y(a.y())) << "\" r=\""
+        << px(safety * scale) << "\"/>\n";
+    }
+    o << "</g>\n";
+  }
+
+  // Obstacles: trails and ghosts of moving ones, then every initial outline, then final ones.
+  auto outline = [&](std::size_t i, const ObstaclePose& pose, const char* cls, double fill_opacity,
+                     double stroke_opacity) {
+    if (!finite(pose.position)) return;
+    const ShapeSpec& shape = spec.obstacles[i].shape;
+    if (const auto* c = std::get_if<CircleShape>(&shape)) {
+      o << "<circle class=\"" << cls << "\" cx=\"" << px(f.x(pose.position.x())) << "\" cy=\""
+        << px(f.y(pose.position.y())) << "\" r=\""
+        << px(std::max(0.0, finite_or(c->radius, 0.0)) * scale) << '"';
+    } else if (const auto* poly = std::get_if<PolygonShape>(&shape)) {
+      o << "<polygon class=\"" << cls << "\" points=\""
+        << points_attr(f, world_polygon(*poly, pose)) << '"';
+    } else {
+      return;
+    }
+    o << " fill=\"" << k_obstacle_fill << "\" fill-opacity=\"" << px(fill_opacity) << "\" stroke=\""
+      << k_obstacle_edge << "\" stroke-opacity=\"" << px(stroke_opacity)
+      << "\" stroke-width=\"1.2\" stroke-linejoin=\"round\"/>\n";
+  };
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
+    if (!moving[i]) continue;
+    std::vector<Vec2> trail;
+    trail.reserve(poses[i].size());
+    for (const ObstaclePose& p : poses[i]) trail.push_back(p.position);
+    const std::string pts = points_attr(f, decimate(trail, 600));
+    if (!pts.empty()) {
+      o << "<polyline class=\"trail\" points=\"" << pts << "\" fill=\"none\" stroke=\""
+        << k_obstacle_edge << "\" stroke-width=\"1.2\" stroke-dasharray=\"5 4\"/>\n";
+    }
+    const std::size_t k = static_cast<std::size_t>(std::max(0, options.obstacle_snapshots));
+    const std::size_t last = poses[i].size() - 1;
+    for (std::size_t g = 0; g < k; ++g) {
+      const double at =
+          static_cast<double>(g + 1) * static_cast<double>(last) / static_cast<double>(k + 1);
+      outline(i, poses[i][static_cast<std::size_t>(std::lround(at))], "ghost", 0.12, 0.35);
+    }
+  }
+  for (std::size_t i = 0; i < n_obstacles; ++i) outline(i, poses[i].front(), "obstacle", 0.85, 1.0);
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
+    if (moving[i]) outline(i, poses[i].back(), "obstacle-final", 0.45, 0.8);
+  }
+
+  // Planned path and its end.
+  {
+    const std::string pts = points_attr(f, planned);
+    if (!pts.empty()) {
+      o << "<polyline class=\"path\" points=\"" << pts << "\" fill=\"none\" stroke=\""
+        << k_path_colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\"/>\n";
+    }
+  }
+
+  // The UAV track: one polyline per run of a mode, each segment coloured by its first sample.
+  for (std::size_t b = 0; b < samples.size();) {
+    std::size_t e = b;
+    while (e + 1 < samples.size() && samples[e + 1].mode == samples[b].mode) ++e;
+    std::vector<Vec2> run;
+    for (std::size_t k = b; k <= std::min(e + 1, samples.size() - 1); ++k) {
+      run.push_back(samples[k].position);
+    }
+    const std::string pts = points_attr(f, decimate(run, 2500));
+    if (!pts.empty()) {
+      o << "<polyline class=\"" << to_string(samples[b].mode) << "\" points=\"" << pts
+        << "\" fill=\"none\" stroke=\"" << mode_colour(samples[b].mode)
+        << "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
+    }
+    b = e + 1;
+  }
+
+  // Markers: path end (a cross), start (open circle), end of the run (filled square).
+  LegendEntry cross{Kind::cross_marker, "", "", "", 1.0};
+  if (const Vec2 g = path.end(); finite(g)) draw_swatch(o, cross, f.x(g.x()) - 12.0, f.y(g.y()));
+  if (!samples.empty()) {
+    const Vec2& s0 = samples.front().position;
+    const Vec2& s1 = samples.back().position;
+    if (finite(s0)) {
+      o << "<circle class=\"start\" cx=\"" << px(f.x(s0.x())) << "\" cy=\"" << px(f.y(s0.y()))
+        << "\" r=\"4.5\" fill=\"#ffffff\" stroke=\"#222222\" stroke-width=\"1.5\"/>\n";
+    }
+    if (finite(s1)) {
+      o << "<rect class=\"end\" x=\"" << px(f.x(s1.x()) - 4.0) << "\" y=\"" << px(f.y(s1.y()) - 4.0)
+        << "\" width=\"8\" height=\"8\" fill=\"#222222\"/>\n";
+    }
+  }
+  o << "</g>\n";
+
+  // Axes: frame, ticks, labels, titles.
+  o << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(plot_w)
+    << "\" height=\"" << px(plot_h) << "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1\"/>\n";
+  o << "<g class=\"ticks\" stroke=\"#333333\" stroke-width=\"1\">\n";
+  for (const double v : xticks) {
+    o << "<line x1=\"" << px(f.x(v)) << "\" y1=\"" << px(bottom) << "\" x2=\"" << px(f.x(v))
+      << "\" y2=\"" << px(bottom + 4) << "\"/>\n";
+  }
+  for (const double v : yticks) {
+    o << "<line x1=\"" << px(left - 4) << "\" y1=\"" << px(f.y(v)) << "\" x2=\"" << px(left)
+      << "\" y2=\"" << px(f.y(v)) << "\"/>\n";
+  }
+  o << "</g>\n<g class=\"xtick-labels\" font-size=\"11\" fill=\"#222222\">\n";
+  for (const double v : xticks) {
+    o << "<text x=\"" << px(f.x(v)) << "\" y=\"" << px(bottom + 17) << "\" text-anchor=\"middle\">"
+      << tick_label(v, xstep) << "</text>\n";
+  }
+  o << "</g>\n<g class=\"ytick-labels\" font-size=\"11\" fill=\"#222222\">\n";
+  for (const double v : yticks) {
+    o << "<text x=\"" << px(left - 7) << "\" y=\"" << px(f.y(v) + 4) << "\" text-anchor=\"end\">"
+      << tick_label(v, ystep) << "</text>\n";
+  }
+  o << "</g>\n";
+  o << "<text x=\"" << px(left + plot_w / 2) << "\" y=\"" << px(bottom + 36)
+    << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222222\">x (ft)</text>\n";
+  o << "<text transform=\"translate(16," << px(top + plot_h / 2)
+    << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222222\">y (ft)</text>\n";
+
+  // Legend.
+  o << "<g class=\"legend\" font-size=\"11\" fill=\"#222222\">\n<rect x=\"" << px(legend_left)
+    << "\" y=\"" << px(legend_top) << "\" width=\"" << px(legend_w + 16.0) << "\" height=\""
+    << px(legend_h)
+    << "\" rx=\"3\" fill=\"#ffffff\" fill-opacity=\"0.9\" stroke=\"#cccccc\" "
+       "stroke-width=\"1\"/>\n";
+  for (const Placed& p : placed) {
+    const double x = legend_left + 8.0 + p.x;
+    const double y = legend_top + 14.0 + 18.0 * static_cast<double>(p.row);
+    draw_swatch(o, legend[p.entry], x, y);
+    o << "<text x=\"" << px(x + 30) << "\" y=\"" << px(y + 4) << "\">"
+      << escape(legend[p.entry].label) << "</text>\n";
+  }
+  o << "</g>\n";
+
+  // Caption.
+  for (std::size_t k = 0; k < caption.size(); ++k) {
+    o << "<text class=\"caption\" x=\"" << px(width / 2) << "\" y=\""
+      << px(caption_top + 15.0 * static_cast<double>(k))
+      << "\" text-anchor=\"middle\" font-size=\"11.5\" fill=\"#333333\">" << escape(caption[k])
+      << "</text>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+// ---- CSV --------------------------------------------------------------------------------
+
+namespace {
+
+std::string csv_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return to_chars_string(v, std::chars_format::general, 17);
+}
+
+}  // namespace
+
+std::string trajectory_csv(const Result& result) {
+  std::string out = "t,x,y,heading,speed,mode,cross_track,nearest\n";
+  out.reserve(out.size() + result.samples.size() * 160);
+  for (const Sample& s : result.samples) {
+    out += csv_number(s.t);
+    out += ',';
+    out += csv_number(s.position.x());
+    out += ',';
+    out += csv_number(s.position.y());
+    out += ',';
+    out += csv_number(s.heading);
+    out += ',';
+    out += csv_number(s.speed);
+    out += ',';
+    out += to_string(s.mode);
+    out += ',';
+    out += csv_number(s.cross_track);
+    out += ',';
+    out += csv_number(s.nearest);
+    out += '\n';
+  }
+  return out;
+}
+
+// ---- JSON -------------------------------------------------------------------------------
+
+namespace {
+
+std::string json_string(std::string_view raw) {
+  constexpr std::string_view hex = "0123456789abcdef";
+  const std::string s = sanitize_utf8(raw);
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          out += "\\u00";
+          out += hex[static_cast<unsigned char>(c) >> 4];
+          out += hex[static_cast<unsigned char>(c) & 0x0f];
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + '"';
+}
+
+std::string json_number(double v) { return std::isfinite(v) ? shortest(v) : "null"; }
+
+std::string json_number(const std::optional<double>& v) { return v ? json_number(*v) : "null"; }
+
+}  // namespace
+
+std::string metrics_json(const ScenarioSpec& spec, const Result& result) {
+  const Metrics& m = result.metrics;
+  const std::string name = spec.name.empty() ? result.name : spec.name;
+  std::vector<std::pair<std::string, std::string>> kv = {
+      {"name", json_string(name)},
+      {"model", json_string(spec.model == VehicleModel::paper ? "paper" : "unicycle")},
+      {"collision", m.collision ? "true" : "false"},
+      {"min_clearance", json_number(m.min_clearance)},
+      {"safety_radius", json_number(spec.safety_radius)},
+      {"clearance_ok", m.min_clearance >= spec.safety_radius ? "true" : "false"},
+      {"cross_track_rms", json_number(m.cross_track_rms)},
+      {"cross_track_max", json_number(m.cross_track_max)},
+      {"path_length_ratio", json_number(m.path_length_ratio)},
+      {"time_to_rejoin", json_number(m.time_to_rejoin)},
+      {"rejoined", m.rejoined ? "true" : "false"},
+      {"arrival_time", json_number(m.arrival_time)},
+      {"arrived", m.arrival_time.has_value() ? "true" : "false"},
+      {"time_avoiding", json_number(m.time_avoiding)},
+      {"mode_switches", std::to_string(m.mode_switches)},
+      {"avoidances", std::to_string(m.avoidances)},
+      {"duration", json_number(m.duration)},
+  };
+  std::string episodes;
+  if (result.episodes.empty()) {
+    episodes = "[]";
+  } else {
+    episodes = "[\n";
+    for (std::size_t i = 0; i < result.episodes.size(); ++i) {
+      const Episode& e = result.episodes[i];
+      episodes += "    {\n      \"start\": " + json_number(e.start) +
+                  ",\n      \"end\": " + json_number(e.end) +
+                  ",\n      \"rejoined\": " + json_number(e.rejoined) + "\n    }";
+      episodes += i + 1 < result.episodes.size() ? ",\n" : "\n";
+    }
+    episodes += "  ]";
+  }
+  kv.emplace_back("episodes", episodes);
+  kv.emplace_back("seed", std::to_string(spec.seed));
+
+  std::string out = "{\n";
+  for (std::size_t i = 0; i < kv.size(); ++i) {
+    out += "  \"" + kv[i].first + "\": " + kv[i].second;
+    out += i + 1 < kv.size() ? ",\n" : "\n";
+  }
+  return out + "}\n";
+}
+
+// ---- HTML -------------------------------------------------------------------------------
+
+std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector<Result>& results,
+                       const std::vector<std::string>& extra_figures) {
+  if (specs.size() != results.size()) {
+    throw Error("index_html: " + std::to_string(specs.size()) + " scenario specs but " +
+                std::to_string(results.size()) + " results");
+  }
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  const char* title = "fuzzynav \xe2\x80\x94 UAV path tracking and obstacle avoidance";
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+    << "<title>" << title << "</title>\n<style>\n"
+    << "body { font-family: \"DejaVu Sans\", Helvetica, Arial, sans-serif; color: #222; "
+       "max-width: 1000px; margin: 2em auto; padding: 0 1em; line-height: 1.45; }\n"
+    << "h1 { font-size: 1.6em; margin-bottom: 0.2em; }\n"
+    << "h2 { font-size: 1.25em; margin-top: 2em; border-bottom: 1px solid #ddd; }\n"
+    << "table { border-collapse: collapse; font-size: 0.85em; margin: 1em 0; }\n"
+    << "th, td { border: 1px solid #ccc; padding: 0.3em 0.55em; text-align: right; }\n"
+    << "th { background: #f2f2f2; }\n"
+    << "td:first-child, td:nth-child(2) { text-align: left; }\n"
+    << "tr:nth-child(even) td { background: #fafafa; }\n"
+    << "td.fail, tr:nth-child(even) td.fail { background: #fbdada; color: #8b0000; "
+       "font-weight: bold; }\n"
+    << "td.ok { color: #1b6e1b; }\n"
+    << "img { max-width: 100%; height: auto; border: 1px solid #e3e3e3; }\n"
+    << "p.note { color: #555; font-size: 0.9em; }\n"
+    << "</style>\n</head>\n<body>\n<h1>" << title << "</h1>\n";
+
+  std::size_t passing = 0;
+  std::ostringstream rows;
+  rows.imbue(std::locale::classic());
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ScenarioSpec& spec = specs[i];
+    const Metrics& m = results[i].metrics;
+    const std::string name = spec.name.empty() ? results[i].name : spec.name;
+    const bool clearance_ok = m.min_clearance >= spec.safety_radius;
+    const bool arrived = m.arrival_time.has_value();
+    if (!m.collision && clearance_ok && arrived && m.rejoined) ++passing;
+    auto cell = [&rows](bool ok, const std::string& text) {
+      rows << "<td class=\"" << (ok ? "ok" : "fail") << "\">" << text << "</td>";
+    };
+    rows << "<tr><td><a href=\"#run-" << i << "\">" << escape(name) << "</a></td><td>"
+         << (spec.model == VehicleModel::paper ? "paper" : "unicycle") << "</td>";
+    cell(!m.collision, m.collision ? "yes" : "no");
+    cell(clearance_ok,
+         (std::isinf(m.min_clearance) && m.min_clearance > 0 ? std::string("none")
+                                                             : readable(m.min_clearance)) +
+             " / " + readable(spec.safety_radius));
+    rows << "<td>" << readable(m.cross_track_rms) << " / " << readable(m.cross_track_max)
+         << "</td><td>" << readable(m.path_length_ratio, 3) << "</td>";
+    cell(m.rejoined, m.time_to_rejoin ? readable(*m.time_to_rejoin)
+                                      : std::string(m.rejoined ? "\xe2\x80\x94" : "never"));
+    cell(arrived, arrived ? readable(*m.arrival_time) : "not reached");
+    rows << "<td>" << readable(m.time_avoiding) << "</td><td>" << m.mode_switches << "</td></tr>\n";
+  }
+
+  o << "<p class=\"note\">" << results.size() << " run" << (results.size() == 1 ? "" : "s") << ", "
+    << passing
+    << " without collision, with clearance at least the safety radius, rejoined and arrived. "
+       "Distances in feet, times in seconds.</p>\n";
+  o << "<h2>Metrics</h2>\n<table>\n<thead><tr><th>run</th><th>model</th><th>collision</th>"
+    << "<th>min clearance / safety radius</th><th>cross-track RMS / max</th><th>path ratio</th>"
+    << "<th>time to rejoin</th><th>arrival</th><th>time avoiding</th><th>mode switches</th>"
+    << "</tr></thead>\n<tbody>\n"
+    << rows.str() << "</tbody>\n</table>\n";
+
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const std::string name = specs[i].name.empty() ? results[i].name : specs[i].name;
+    o << "<section id=\"run-" << i << "\">\n<h2>" << escape(name) << "</h2>\n";
+    if (!specs[i].description.empty()) o << "<p>" << escape(specs[i].description) << "</p>\n";
+    o << "<img src=\"" << escape(url_encode(name + "/figure.svg")) << "\" alt=\"run figure of "
+      << escape(name) << "\">\n</section>\n";
+  }
+
+  if (!extra_figures.empty()) {
+    o << "<section id=\"control-surfaces\">\n<h2>Control surfaces</h2>\n";
+    for (const std::string& fig : extra_figures) {
+      o << "<figure><img src=\"" << escape(url_encode(fig)) << "\" alt=\"" << escape(fig)
+        << "\"><figcaption>" << escape(fig) << "</figcaption></figure>\n";
+    }
+    o << "</section>\n";
+  }
+  o << "</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace uav

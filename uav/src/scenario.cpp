@@ -1,0 +1,521 @@
+#include <uav/scenario.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace uav {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string child(const std::string& pointer, std::string_view key) {
+  std::string out = pointer + "/";
+  for (const char c : key) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string child(const std::string& pointer, std::size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+/// A short rendering of a JSON value for messages.
+std::string shown(const Json& value) {
+  std::string s = value.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+/// Reads the document with JSON-pointer-located errors, all prefixed by the source name.
+class Reader {
+ public:
+  explicit Reader(std::string_view source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw Error(source_ + ": " + (pointer.empty() ? std::string("/") : pointer) + ": " + what);
+  }
+
+  const char* type_name(const Json& v) const { return v.type_name(); }
+
+  /// `v` must be an object whose keys are all in `known`.
+  void object(const Json& v, const std::string& pointer,
+              std::initializer_list<std::string_view> known) const {
+    if (!v.is_object()) fail(pointer, std::string("expected an object, got ") + shown(v));
+    for (const auto& [key, value] : v.items()) {
+      bool ok = false;
+      for (const auto k : known) ok = ok || k == key;
+      if (!ok) {
+        std::string list;
+        for (const auto k : known) {
+          if (!list.empty()) list += ", ";
+          list += k;
+        }
+        fail(child(pointer, key), "unknown key \"" + key + "\" (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  const Json& need(const Json& obj, const std::string& pointer, std::string_view key) const {
+    const auto it = obj.find(std::string(key));
+    if (it == obj.end()) fail(pointer, "missing required key \"" + std::string(key) + "\"");
+    return *it;
+  }
+
+  double number(const Json& v, const std::string& pointer) const {
+    if (!v.is_number()) fail(pointer, "expected a number, got " + shown(v));
+    return v.get<double>();
+  }
+
+  void number(const Json& obj, const std::string& pointer, std::string_view key,
+              double& out) const {
+    if (const auto it = obj.find(std::string(key)); it != obj.end()) {
+      out = number(*it, child(pointer, key));
+    }
+  }
+
+  bool boolean(const Json& v, const std::string& pointer) const {
+    if (!v.is_boolean()) fail(pointer, "expected true or false, got " + shown(v));
+    return v.get<bool>();
+  }
+
+  std::string string(const Json& v, const std::string& pointer) const {
+    if (!v.is_string()) fail(pointer, "expected a string, got " + shown(v));
+    return v.get<std::string>();
+  }
+
+  Vec2 point(const Json& v, const std::string& pointer) const {
+    if (!v.is_array() || v.size() != 2) fail(pointer, "expected [x, y], got " + shown(v));
+    return {number(v[0], child(pointer, 0)), number(v[1], child(pointer, 1))};
+  }
+
+  std::vector<Vec2> points(const Json& v, const std::string& pointer) const {
+    if (!v.is_array()) fail(pointer, "expected an array of [x, y] points, got " + shown(v));
+    std::vector<Vec2> out;
+    out.reserve(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(point(v[i], child(pointer, i)));
+    return out;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+/// "line:column" of a byte offset (1-based; columns count characters).
+std::string line_column(std::string_view text, std::size_t offset) {
+  const std::size_t index = std::min(offset == 0 ? 0 : offset - 1, text.size());
+  std::size_t line = 1;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < index; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      start = i + 1;
+    }
+  }
+  std::size_t column = 1;
+  for (std::size_t i = start; i < index; ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0U) != 0x80U) ++column;
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+/// Parses, rejecting duplicate keys (nlohmann would keep the last one silently).
+Json parse(std::string_view text, const std::string& source) {
+  std::vector<std::unordered_set<std::string>> open;
+  std::string duplicate;
+  auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        open.emplace_back();
+        break;
+      case Json::parse_event_t::object_end:
+        if (!open.empty()) open.pop_back();
+        break;
+      case Json::parse_event_t::key:
+        if (!open.empty() && !open.back().insert(parsed.get<std::string>()).second &&
+            duplicate.empty()) {
+          duplicate = parsed.get<std::string>();
+        }
+        break;
+      default:
+        break;
+    }
+    return true;
+  };
+  Json doc;
+  try {
+    doc = Json::parse(text.begin(), text.end(), callback);
+  } catch (const Json::parse_error& e) {
+    std::string what = e.what();
+    if (const auto colon = what.find(": ");
+        colon != std::string::npos && what.find("parse error") != std::string::npos) {
+      what = what.substr(what.find(": ", colon + 2) == std::string::npos
+                             ? colon + 2
+                             : what.find(": ", colon + 2) + 2);
+    }
+    throw Error(source + ":" + line_column(text, e.byte) + ": malformed JSON: " + what);
+  }
+  if (!duplicate.empty()) throw Error(source + ": duplicate key \"" + duplicate + "\"");
+  return doc;
+}
+
+void read_vehicle(const Reader& r, const Json& v, const std::string& p, ScenarioSpec& s) {
+  r.object(v, p, {"model", "tau_v", "tau_theta", "zeta"});
+  if (const auto it = v.find("model"); it != v.end()) {
+    const std::string model = r.string(*it, child(p, "model"));
+    if (model == "paper") {
+      s.model = VehicleModel::paper;
+    } else if (model == "unicycle") {
+      s.model = VehicleModel::unicycle;
+    } else {
+      r.fail(child(p, "model"), "expected \"paper\" or \"unicycle\", got \"" + model + "\"");
+    }
+  }
+  r.number(v, p, "tau_v", s.autopilot.tau_v);
+  r.number(v, p, "tau_theta", s.autopilot.tau_theta);
+  r.number(v, p, "zeta", s.autopilot.zeta);
+}
+
+void read_path(const Reader& r, const Json& v, const std::string& p, PathSpec& path) {
+  if (!v.is_object()) r.fail(p, "expected an object, got " + shown(v));
+  const std::string kind = r.string(r.need(v, p, "kind"), child(p, "kind"));
+  if (kind == "line" || kind == "polyline") {
+    r.object(v, p, {"kind", "points", "speed"});
+    path.kind = kind == "line" ? PathKind::line : PathKind::polyline;
+    path.points = r.points(r.need(v, p, "points"), child(p, "points"));
+    if (path.kind == PathKind::line && path.points.size() != 2) {
+      r.fail(child(p, "points"),
+             "a line needs exactly 2 points, got " + std::to_string(path.points.size()));
+    }
+    if (path.kind == PathKind::polyline && path.points.size() < 2) {
+      r.fail(child(p, "points"),
+             "a polyline needs at least 2 points, got " + std::to_string(path.points.size()));
+    }
+  } else if (kind == "arc") {
+    r.object(v, p, {"kind", "centre", "radius", "start_angle", "sweep", "speed"});
+    path.kind = PathKind::arc;
+    path.points = {r.point(r.need(v, p, "centre"), child(p, "centre"))};
+    path.radius = r.number(r.need(v, p, "radius"), child(p, "radius"));
+    path.start_angle = r.number(r.need(v, p, "start_angle"), child(p, "start_angle"));
+    path.sweep = r.number(r.need(v, p, "sweep"), child(p, "sweep"));
+  } else {
+    r.fail(child(p, "kind"), "expected \"line\", \"polyline\" or \"arc\", got \"" + kind + "\"");
+  }
+  path.speed = r.number(r.need(v, p, "speed"), child(p, "speed"));
+  // The checks Path::from_spec makes too, here with the JSON pointer of the value.
+  auto positive = [&](double x, std::string_view key) {
+    if (!(std::isfinite(x) && x > 0.0)) {
+      std::ostringstream os;
+      os << "must be positive and finite, got " << x;
+      r.fail(child(p, key), os.str());
+    }
+  };
+  positive(path.speed, "speed");
+  if (path.kind == PathKind::arc) {
+    positive(path.radius, "radius");
+    if (!(std::isfinite(path.sweep) && path.sweep != 0.0)) {
+      std::ostringstream os;
+      os << "must be finite and non-zero, got " << path.sweep;
+      r.fail(child(p, "sweep"), os.str());
+    }
+  }
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    const Vec2& q = path.points[i];
+    if (!q.allFinite()) r.fail(child(child(p, "points"), i), "must be finite");
+    if (path.kind != PathKind::arc && i > 0 && q == path.points[i - 1]) {
+      std::ostringstream os;
+      os << "repeats the point before it, [" << q.x() << ", " << q.y()
+         << "]: consecutive points must be distinct";
+      r.fail(child(child(p, "points"), i), os.str());
+    }
+  }
+}
+
+ShapeSpec read_shape(const Reader& r, const Json& v, const std::string& p) {
+  r.object(v, p, {"radius", "vertices"});
+  const bool circle = v.contains("radius");
+  const bool polygon = v.contains("vertices");
+  if (circle == polygon) r.fail(p, "give exactly one of \"radius\" (circle) or \"vertices\"");
+  if (circle) return CircleShape{r.number(v.at("radius"), child(p, "radius"))};
+  return PolygonShape{r.points(v.at("vertices"), child(p, "vertices"))};
+}
+
+MotionSpec read_motion(const Reader& r, const Json& v, const std::string& p) {
+  if (!v.is_object()) r.fail(p, "expected an object, got " + shown(v));
+  const std::string type = r.string(r.need(v, p, "type"), child(p, "type"));
+  if (type == "static") {
+    r.object(v, p, {"type"});
+    return StaticMotion{};
+  }
+  if (type == "constant-velocity") {
+    r.object(v, p, {"type", "velocity"});
+    return ConstantVelocityMotion{r.point(r.need(v, p, "velocity"), child(p, "velocity"))};
+  }
+  if (type == "waypoints") {
+    r.object(v, p, {"type", "waypoints", "speed", "loop"});
+    WaypointMotion m;
+    m.waypoints = r.points(r.need(v, p, "waypoints"), child(p, "waypoints"));
+    m.speed = r.number(r.need(v, p, "speed"), child(p, "speed"));
+    if (const auto it = v.find("loop"); it != v.end()) m.loop = r.boolean(*it, child(p, "loop"));
+    return m;
+  }
+  if (type == "pure-pursuit") {
+    r.object(v, p, {"type", "speed", "max_turn_rate"});
+    return PurePursuitMotion{r.number(r.need(v, p, "speed"), child(p, "speed")),
+                             r.number(r.need(v, p, "max_turn_rate"), child(p, "max_turn_rate"))};
+  }
+  if (type == "proportional-navigation") {
+    r.object(v, p, {"type", "speed", "max_turn_rate", "navigation_constant"});
+    ProportionalNavigationMotion m;
+    m.speed = r.number(r.need(v, p, "speed"), child(p, "speed"));
+    m.max_turn_rate = r.number(r.need(v, p, "max_turn_rate"), child(p, "max_turn_rate"));
+    r.number(v, p, "navigation_constant", m.navigation_constant);
+    return m;
+  }
+  r.fail(child(p, "type"),
+         "expected \"static\", \"constant-velocity\", \"waypoints\", \"pure-pursuit\" or "
+         "\"proportional-navigation\", got \"" +
+             type + "\"");
+}
+
+ObstacleSpec read_obstacle(const Reader& r, const Json& v, const std::string& p) {
+  r.object(v, p, {"shape", "motion", "position", "heading"});
+  ObstacleSpec o;
+  o.shape = read_shape(r, r.need(v, p, "shape"), child(p, "shape"));
+  o.position = r.point(r.need(v, p, "position"), child(p, "position"));
+  r.number(v, p, "heading", o.heading);
+  if (const auto it = v.find("motion"); it != v.end())
+    o.motion = read_motion(r, *it, child(p, "motion"));
+  return o;
+}
+
+}  // namespace
+
+ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::path& base_dir,
+                                std::string_view source) {
+  const Reader r(source);
+  const Json doc = parse(text, r.source());
+  const std::string root;
+  r.object(doc, root,
+           {"$schema", "name", "description", "vehicle", "start", "path", "tracker", "sensor",
+            "avoider", "rulebase", "obstacles", "duration", "step", "safety_radius",
+            "rejoin_tolerance", "arrival_radius", "seed"});
+  ScenarioSpec s;
+  if (const auto it = doc.find("name"); it != doc.end()) s.name = r.string(*it, "/name");
+  if (const auto it = doc.find("description"); it != doc.end()) {
+    s.description = r.string(*it, "/description");
+  }
+  if (const auto it = doc.find("vehicle"); it != doc.end()) read_vehicle(r, *it, "/vehicle", s);
+  if (const auto it = doc.find("start"); it != doc.end()) {
+    r.object(*it, "/start", {"position", "heading", "speed"});
+    if (const auto p = it->find("position"); p != it->end()) {
+      s.start_position = r.point(*p, "/start/position");
+    }
+    r.number(*it, "/start", "heading", s.start_heading);
+    r.number(*it, "/start", "speed", s.start_speed);
+  }
+  read_path(r, r.need(doc, root, "path"), "/path", s.path);
+  if (!doc.contains("start")) {
+    // Default start: at the path's start, on its heading, at its speed.
+    const Path path = [&] {
+      try {
+        return Path::from_spec(s.path);
+      } catch (const Error& e) {
+        r.fail("/path", e.what());
+      }
+    }();
+    const PathSample first = path.sample(0.0);
+    s.start_position = first.position;
+    s.start_heading = std::atan2(first.velocity.y(), first.velocity.x());
+    s.start_speed = s.path.speed;
+  }
+  if (const auto it = doc.find("tracker"); it != doc.end()) {
+    r.object(*it, "/tracker",
+             {"kp", "kd", "speed_min", "speed_max", "heading_step_max", "singular_radius",
+              "look_ahead"});
+    r.number(*it, "/tracker", "kp", s.tracker.gains.kp);
+    r.number(*it, "/tracker", "kd", s.tracker.gains.kd);
+    r.number(*it, "/tracker", "speed_min", s.tracker.limits.speed_min);
+    r.number(*it, "/tracker", "speed_max", s.tracker.limits.speed_max);
+    r.number(*it, "/tracker", "heading_step_max", s.tracker.limits.heading_step_max);
+    r.number(*it, "/tracker", "singular_radius", s.tracker.singular_radius);
+    r.number(*it, "/tracker", "look_ahead", s.tracker.look_ahead);
+  }
+  if (const auto it = doc.find("sensor"); it != doc.end()) {
+    r.object(*it, "/sensor", {"range", "field_of_view", "range_noise_sd", "bearing_noise_sd"});
+    r.number(*it, "/sensor", "range", s.sensor.range);
+    r.number(*it, "/sensor", "field_of_view", s.sensor.field_of_view);
+    r.number(*it, "/sensor", "range_noise_sd", s.sensor.range_noise_sd);
+    r.number(*it, "/sensor", "bearing_noise_sd", s.sensor.bearing_noise_sd);
+  }
+  if (const auto it = doc.find("avoider"); it != doc.end()) {
+    r.object(*it, "/avoider",
+             {"engage_distance", "release_distance", "release_time", "head_on_band", "weight_floor",
+              "escape_speed"});
+    r.number(*it, "/avoider", "engage_distance", s.avoider.engage_distance);
+    r.number(*it, "/avoider", "release_distance", s.avoider.release_distance);
+    r.number(*it, "/avoider", "release_time", s.avoider.release_time);
+    r.number(*it, "/avoider", "head_on_band", s.avoider.head_on_band);
+    r.number(*it, "/avoider", "weight_floor", s.avoider.weight_floor);
+    r.number(*it, "/avoider", "escape_speed", s.avoider.escape_speed);
+  }
+  {
+    const std::filesystem::path rel = r.string(r.need(doc, root, "rulebase"), "/rulebase");
+    s.rulebase = (rel.is_absolute() || base_dir.empty() ? rel : base_dir / rel).string();
+  }
+  if (const auto it = doc.find("obstacles"); it != doc.end()) {
+    if (!it->is_array()) r.fail("/obstacles", "expected an array, got " + shown(*it));
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      s.obstacles.push_back(read_obstacle(r, (*it)[i], child("/obstacles", i)));
+    }
+  }
+  s.duration = r.number(r.need(doc, root, "duration"), "/duration");
+  r.number(doc, root, "step", s.step);
+  r.number(doc, root, "safety_radius", s.safety_radius);
+  r.number(doc, root, "rejoin_tolerance", s.rejoin_tolerance);
+  r.number(doc, root, "arrival_radius", s.arrival_radius);
+  if (const auto it = doc.find("seed"); it != doc.end()) {
+    if (!it->is_number_unsigned()) r.fail("/seed", "expected an integer >= 0, got " + shown(*it));
+    s.seed = it->get<std::uint64_t>();
+  }
+  try {
+    s.validate();
+  } catch (const Error& e) {
+    throw Error(r.source() + ": " + e.what());
+  }
+  return s;
+}
+
+ScenarioSpec load_scenario(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(path.string() + ": read error");
+  ScenarioSpec s = scenario_from_json(text.str(), path.parent_path(), path.string());
+  if (s.name.empty()) s.name = path.stem().string();
+  return s;
+}
+
+namespace {
+
+Json point_json(const Vec2& p) { return Json::array({p.x(), p.y()}); }
+
+Json points_json(const std::vector<Vec2>& ps) {
+  Json a = Json::array();
+  for (const Vec2& p : ps) a.push_back(point_json(p));
+  return a;
+}
+
+struct MotionWriter {
+  Json operator()(const StaticMotion&) const { return {{"type", "static"}}; }
+  Json operator()(const ConstantVelocityMotion& m) const {
+    return {{"type", "constant-velocity"}, {"velocity", point_json(m.velocity)}};
+  }
+  Json operator()(const WaypointMotion& m) const {
+    return {{"type", "waypoints"},
+            {"waypoints", points_json(m.waypoints)},
+            {"speed", m.speed},
+            {"loop", m.loop}};
+  }
+  Json operator()(const PurePursuitMotion& m) const {
+    return {{"type", "pure-pursuit"}, {"speed", m.speed}, {"max_turn_rate", m.max_turn_rate}};
+  }
+  Json operator()(const ProportionalNavigationMotion& m) const {
+    return {{"type", "proportional-navigation"},
+            {"speed", m.speed},
+            {"max_turn_rate", m.max_turn_rate},
+            {"navigation_constant", m.navigation_constant}};
+  }
+};
+
+}  // namespace
+
+std::string scenario_to_json(const ScenarioSpec& s) {
+  Json doc;
+  doc["name"] = s.name;
+  doc["description"] = s.description;
+  doc["vehicle"] = {{"model", s.model == VehicleModel::paper ? "paper" : "unicycle"},
+                    {"tau_v", s.autopilot.tau_v},
+                    {"tau_theta", s.autopilot.tau_theta},
+                    {"zeta", s.autopilot.zeta}};
+  doc["start"] = {{"position", point_json(s.start_position)},
+                  {"heading", s.start_heading},
+                  {"speed", s.start_speed}};
+  Json path;
+  switch (s.path.kind) {
+    case PathKind::line:
+    case PathKind::polyline:
+      path["kind"] = s.path.kind == PathKind::line ? "line" : "polyline";
+      path["points"] = points_json(s.path.points);
+      break;
+    case PathKind::arc:
+      path["kind"] = "arc";
+      path["centre"] =
+          s.path.points.empty() ? point_json(Vec2::Zero()) : point_json(s.path.points[0]);
+      path["radius"] = s.path.radius;
+      path["start_angle"] = s.path.start_angle;
+      path["sweep"] = s.path.sweep;
+      break;
+  }
+  path["speed"] = s.path.speed;
+  doc["path"] = path;
+  doc["tracker"] = {{"kp", s.tracker.gains.kp},
+                    {"kd", s.tracker.gains.kd},
+                    {"speed_min", s.tracker.limits.speed_min},
+                    {"speed_max", s.tracker.limits.speed_max},
+                    {"heading_step_max", s.tracker.limits.heading_step_max},
+                    {"singular_radius", s.tracker.singular_radius},
+                    {"look_ahead", s.tracker.look_ahead}};
+  doc["sensor"] = {{"range", s.sensor.range},
+                   {"field_of_view", s.sensor.field_of_view},
+                   {"range_noise_sd", s.sensor.range_noise_sd},
+                   {"bearing_noise_sd", s.sensor.bearing_noise_sd}};
+  doc["avoider"] = {{"engage_distance", s.avoider.engage_distance},
+                    {"release_distance", s.avoider.release_distance},
+                    {"release_time", s.avoider.release_time},
+                    {"head_on_band", s.avoider.head_on_band},
+                    {"weight_floor", s.avoider.weight_floor},
+                    {"escape_speed", s.avoider.escape_speed}};
+  doc["rulebase"] = s.rulebase;
+  Json obstacles = Json::array();
+  for (const ObstacleSpec& o : s.obstacles) {
+    Json shape;
+    if (const auto* c = std::get_if<CircleShape>(&o.shape)) {
+      shape["radius"] = c->radius;
+    } else {
+      shape["vertices"] = points_json(std::get<PolygonShape>(o.shape).vertices);
+    }
+    obstacles.push_back({{"shape", shape},
+                         {"position", point_json(o.position)},
+                         {"heading", o.heading},
+                         {"motion", std::visit(MotionWriter{}, o.motion)}});
+  }
+  doc["obstacles"] = obstacles;
+  doc["duration"] = s.duration;
+  doc["step"] = s.step;
+  doc["safety_radius"] = s.safety_radius;
+  doc["rejoin_tolerance"] = s.rejoin_tolerance;
+  doc["arrival_radius"] = s.arrival_radius;
+  doc["seed"] = s.seed;
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace uav
