@@ -28,6 +28,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Before any add_test(): the examples register theirs (add_test is ignored before this).
+if(FUZZYNAV_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(fuzzy)
 if(FUZZYNAV_BUILD_UAV)
   add_subdirectory(uav)
@@ -38,7 +43,6 @@ if(FUZZYNAV_BUILD_EXAMPLES)
 endif()
 
 if(FUZZYNAV_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

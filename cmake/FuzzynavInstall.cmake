@@ -53,6 +53,9 @@ if(TARGET fuzzynav_uav)
           DESTINATION "${CMAKE_INSTALL_DATADIR}/fuzzynav/uav/scenarios"
           COMPONENT fuzzynav_runtime
           FILES_MATCHING PATTERN "*.json")
+  install(FILES "${PROJECT_SOURCE_DIR}/uav/scenario.schema.json"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/fuzzynav/uav"
+          COMPONENT fuzzynav_runtime)
 endif()
 
 configure_package_config_file(

@@ -5,3 +5,15 @@ target_compile_definitions(example_tipper PRIVATE FUZZYNAV_RULES_DIR="${PROJECT_
 if(FUZZYNAV_BUILD_TESTS)
   add_test(NAME example_tipper COMMAND example_tipper)
 endif()
+
+if(TARGET fuzzynav_uav)
+  add_executable(example_uav_fig9a uav_fig9a.cpp)
+  fuzzynav_target_options(example_uav_fig9a)
+  target_link_libraries(example_uav_fig9a PRIVATE fuzzynav::uav)
+  target_compile_definitions(example_uav_fig9a PRIVATE FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(FUZZYNAV_BUILD_TESTS)
+    add_test(NAME example_uav_fig9a COMMAND example_uav_fig9a)
+    set_tests_properties(example_uav_fig9a PROPERTIES
+                         PASS_REGULAR_EXPRESSION "fig9a: [0-9]+ samples, collision no")
+  endif()
+endif()

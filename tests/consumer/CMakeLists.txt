@@ -24,3 +24,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 target_link_libraries(consumer PRIVATE fuzzynav::fuzzy)
 target_compile_definitions(consumer PRIVATE FUZZYNAV_INSTALLED_RULES_DIR="${fuzzynav_RULES_DIR}")
+
+# The UAV module, when the installation has it.
+if(TARGET fuzzynav::uav)
+  add_executable(consumer_uav uav_main.cpp)
+  target_compile_features(consumer_uav PRIVATE cxx_std_20)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(consumer_uav PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endif()
+  target_link_libraries(consumer_uav PRIVATE fuzzynav::uav)
+endif()

@@ -59,6 +59,16 @@ set_tests_properties(consumer.run consumer.run_rulebase PROPERTIES
   FIXTURES_REQUIRED "consumer_prefix;consumer_built"
   PASS_REGULAR_EXPRESSION "consumer: OK")
 
+# The UAV module from the prefix: an installed scenario, its rulebase found in the prefix.
+if(TARGET fuzzynav_uav)
+  add_test(NAME consumer.run_uav
+           COMMAND "${consumer_build}/consumer_uav"
+                   "${prefix}/${CMAKE_INSTALL_DATADIR}/fuzzynav/uav/scenarios/fig9a.json")
+  set_tests_properties(consumer.run_uav PROPERTIES
+    FIXTURES_REQUIRED "consumer_prefix;consumer_built"
+    PASS_REGULAR_EXPRESSION "consumer_uav: OK")
+endif()
+
 # Everything a user expects in the prefix: headers, config, rulebases and schema, the CLI.
 set(cmakedir "${CMAKE_INSTALL_LIBDIR}/cmake/fuzzynav")
 set(expected_files
@@ -71,6 +81,14 @@ set(expected_files
   "${CMAKE_INSTALL_DATADIR}/fuzzynav/rules/tipper.json")
 if(TARGET fuzzy_cli)
   list(APPEND expected_files "${CMAKE_INSTALL_BINDIR}/fuzzy${CMAKE_EXECUTABLE_SUFFIX}")
+endif()
+if(TARGET fuzzynav_uav)
+  list(APPEND expected_files
+    "${CMAKE_INSTALL_INCLUDEDIR}/uav/simulation.hpp"
+    "${CMAKE_INSTALL_DATADIR}/fuzzynav/uav/scenarios/fig9a.json")
+endif()
+if(TARGET uav_sim)
+  list(APPEND expected_files "${CMAKE_INSTALL_BINDIR}/uav-sim${CMAKE_EXECUTABLE_SUFFIX}")
 endif()
 list(JOIN expected_files "|" expected_files)
 add_test(NAME consumer.layout

@@ -22,3 +22,12 @@ if(TARGET uav_sim AND Python3_Interpreter_FOUND)
            COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_uav_sim.py"
                    "$<TARGET_FILE:uav_sim>" "${PROJECT_SOURCE_DIR}/uav/scenarios")
 endif()
+
+# uav/scenario.schema.json accepts the shipped scenarios and rejects what the loader rejects
+# (python3-jsonschema, installed by scripts/install-deps.sh).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME uav.scenario_schema
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_scenario_schema.py"
+                   "${PROJECT_SOURCE_DIR}/uav/scenario.schema.json"
+                   "${PROJECT_SOURCE_DIR}/uav/scenarios")
+endif()

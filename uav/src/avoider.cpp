@@ -15,6 +15,9 @@
 namespace uav {
 namespace {
 
+/// Outputs an avoider's rulebase may have (v, dtheta and any others, evaluated and dropped).
+constexpr std::size_t k_max_outputs = 16;
+
 std::string field(std::string_view where, std::string_view name) {
   std::string s(where);
   s += '/';
@@ -69,6 +72,10 @@ Avoider::Avoider(std::shared_ptr<const fuzzy::Engine> engine, const AvoiderParam
   alpha_ = require(engine_->input_index("alpha"), "input", "alpha");
   v_ = require(engine_->output_index("v"), "output", "v");
   dtheta_ = require(engine_->output_index("dtheta"), "output", "dtheta");
+  if (engine_->output_count() > k_max_outputs) {
+    throw Error("avoider: the rulebase has " + std::to_string(engine_->output_count()) +
+                " outputs; at most " + std::to_string(k_max_outputs) + " are supported");
+  }
   if (engine_->input_count() != 2) {
     throw Error("avoider: the rulebase must have exactly the inputs d and alpha, it has " +
                 std::to_string(engine_->input_count()));
@@ -83,13 +90,11 @@ AvoidanceDecision Avoider::command(double d, double alpha) const noexcept {
   std::array<double, 2> in{};
   in[d_] = d;
   in[alpha_] = wrap_angle(alpha);
-  // Outputs beyond v and dtheta are computed and dropped; 16 covers any sensible rulebase
-  // without allocating, larger ones are evaluated into the first 16 only if they fit.
-  std::array<double, 16> out{};
-  const std::size_t n = engine_->output_count();
+  // Outputs beyond v and dtheta are computed and dropped (at most k_max_outputs, checked by
+  // the constructor), on the stack: no allocation.
+  std::array<double, k_max_outputs> out{};
   AvoidanceDecision r;
-  if (n > out.size()) return r;  // cannot evaluate without allocating: invalid
-  engine_->evaluate(in, std::span<double>(out.data(), n));
+  engine_->evaluate(in, std::span<double>(out.data(), engine_->output_count()));
   r.speed = out[v_];
   r.heading_change = out[dtheta_];
   r.valid = std::isfinite(r.speed) && std::isfinite(r.heading_change);
