@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-dev python3-numpy python3-pytest python3-matplotlib
+  python3-dev python3-numpy python3-pytest python3-matplotlib python3-jsonschema
   pybind11-dev
   libfuzzylite-dev fuzzylite
 )
