@@ -32,7 +32,7 @@ def variant(tmp, name, edit):
     """A copy of a shipped scenario, edited, with its rulebase made absolute."""
     with open(scenario(name)) as f:
         doc = json.load(f)
-    doc["rulebase"] = os.path.normpath(os.path.join(SCENARIOS, doc["rulebase"]))
+    doc["rulebase"] = os.path.abspath(os.path.join(SCENARIOS, doc["rulebase"]))
     edit(doc)
     path = os.path.join(tmp, doc.get("name", name) + "_variant.json")
     with open(path, "w") as f:
@@ -96,6 +96,13 @@ with tempfile.TemporaryDirectory() as tmp:
     rc, _, stderr = run(missing_rules, "--out", out2)
     check(rc == 1 and "/nonexistent/r.json" in stderr, f"missing rulebase: {rc} {stderr!r}")
     check(not os.path.exists(out2), "missing rulebase: the output directory was created")
+
+    tipper = os.path.abspath(os.path.join(SCENARIOS, "..", "..", "rules", "tipper.json"))
+    wrong_rules = variant(tmp, "fig9a", lambda d: d.update(rulebase=tipper))
+    rc, _, stderr = run(wrong_rules, "--out", out2)
+    check(rc == 1 and f"{wrong_rules}: /rulebase: avoider: the rulebase has no input variable 'd'"
+          in stderr, f"rulebase without d/alpha: {rc} {stderr!r}")
+    check(not os.path.exists(out2), "wrong rulebase: the output directory was created")
 
     rc, _, stderr = run(scenario("fig9a"), scenario("fig9a"), "--out", out2)
     check(rc == 1 and "used by another scenario" in stderr, f"duplicate name: {rc} {stderr!r}")

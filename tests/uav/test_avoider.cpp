@@ -68,7 +68,7 @@ TEST(Avoider, CommandWrapsTheBearing) {
 
 TEST(Avoider, NoDetectionsIsNotADecision) {
   uav::Avoider a = make();
-  EXPECT_FALSE(a.decide({}, uav::Vec2(60, 0)).valid);
+  EXPECT_FALSE(a.decide({}, uav::Vec2(60, 0), 0.0).valid);
 }
 
 TEST(Avoider, SeveralObstaclesSlowestSpeedAndInverseSquareWeights) {
@@ -76,7 +76,7 @@ TEST(Avoider, SeveralObstaclesSlowestSpeedAndInverseSquareWeights) {
   const std::vector<uav::Detection> dets = {seen(0, 20.0, 0.6), seen(1, 120.0, -0.3)};
   const auto one = a.command(20.0, 0.6);
   const auto two = a.command(120.0, -0.3);
-  const auto r = a.decide(dets, uav::Vec2(60, 0));
+  const auto r = a.decide(dets, uav::Vec2(60, 0), 0.0);
   ASSERT_TRUE(r.valid);
   EXPECT_DOUBLE_EQ(r.speed, std::min(one.speed, two.speed));
   const double w1 = 1.0 / (20.0 * 20.0), w2 = 1.0 / (120.0 * 120.0);
@@ -89,18 +89,18 @@ TEST(Avoider, HeadOnTurnsRightAndKeepsItsSideInsideTheBand) {
   uav::Avoider a = make();
   const uav::Vec2 v(60, 0);
   const uav::Detection ahead = seen(3, 60.0, 0.0);
-  const auto first = a.decide(std::vector{ahead}, v);
+  const auto first = a.decide(std::vector{ahead}, v, 0.0);
   EXPECT_LT(first.heading_change, -0.5);  // (Alert/Medium, PH): NL/NM, to the right
   // The bearing flips sign inside the band: the chosen side (right) is kept.
-  const auto flipped = a.decide(std::vector{seen(3, 60.0, -0.05)}, v);
+  const auto flipped = a.decide(std::vector{seen(3, 60.0, -0.05)}, v, 0.0);
   EXPECT_LT(flipped.heading_change, -0.5);
   // Outside the band the true side wins and becomes the new memory.
-  const auto outside = a.decide(std::vector{seen(3, 60.0, -0.2)}, v);
+  const auto outside = a.decide(std::vector{seen(3, 60.0, -0.2)}, v, 0.0);
   EXPECT_GT(outside.heading_change, 0.3);
-  const auto back = a.decide(std::vector{seen(3, 60.0, 0.05)}, v);
+  const auto back = a.decide(std::vector{seen(3, 60.0, 0.05)}, v, 0.0);
   EXPECT_GT(back.heading_change, 0.3);  // now the left-turn side is remembered
   a.reset();
-  const auto fresh = a.decide(std::vector{seen(3, 60.0, 0.05)}, v);
+  const auto fresh = a.decide(std::vector{seen(3, 60.0, 0.05)}, v, 0.0);
   EXPECT_LT(fresh.heading_change, -0.5);
 }
 
@@ -110,13 +110,23 @@ TEST(Avoider, BearingOfAMovingObstacleIsTakenInItsFrame) {
   // obstacle is dead ahead in its own frame: bearing 0.
   uav::Detection det = seen(0, 100.0, k_pi / 4.0);
   det.velocity = uav::Vec2(0.0, -60.0);
-  EXPECT_NEAR(uav::Avoider::relative_bearing(det, uav::Vec2(60, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(uav::Avoider::relative_bearing(det, uav::Vec2(60, 0), 0.0), 0.0, 1e-12);
   // Moving north instead: w = (60, -60), direction -pi/4, bearing pi/2.
   det.velocity = uav::Vec2(0.0, 60.0);
-  EXPECT_NEAR(uav::Avoider::relative_bearing(det, uav::Vec2(60, 0)), k_pi / 2.0, 1e-12);
+  EXPECT_NEAR(uav::Avoider::relative_bearing(det, uav::Vec2(60, 0), 0.0), k_pi / 2.0, 1e-12);
+  // A hovering UAV (zero velocity) facing east: w = -v_obstacle = (0, -60), direction -pi/2;
+  // the line of sight is at 0 + pi/4, so the bearing is 3 pi/4.
+  EXPECT_NEAR(uav::Avoider::relative_bearing(det, uav::Vec2::Zero(), 0.0), 3.0 * k_pi / 4.0, 1e-12);
+  // The first case turned by +pi/2: the UAV flies north (heading pi/2), the obstacle moves
+  // west, seen at alpha = -pi/4 (line of sight pi/4). w = (0, 60) - (-60, 0) = (60, 60): dead
+  // ahead in its frame again.
+  uav::Detection turned = seen(0, 100.0, -k_pi / 4.0);
+  turned.velocity = uav::Vec2(-60.0, 0.0);
+  EXPECT_NEAR(uav::Avoider::relative_bearing(turned, uav::Vec2(0, 60), k_pi / 2.0), 0.0, 1e-12);
+  det.velocity = uav::Vec2(0.0, 60.0);
   // Static: the bearing is the sensor's.
   det.velocity = uav::Vec2::Zero();
-  EXPECT_DOUBLE_EQ(uav::Avoider::relative_bearing(det, uav::Vec2(60, 0)), k_pi / 4.0);
+  EXPECT_DOUBLE_EQ(uav::Avoider::relative_bearing(det, uav::Vec2(60, 0), 0.0), k_pi / 4.0);
 }
 
 TEST(Avoider, ClosingObstaclesKeepTheEscapeSpeed) {
@@ -124,18 +134,18 @@ TEST(Avoider, ClosingObstaclesKeepTheEscapeSpeed) {
   // Dead ahead at 30 ft, coming west toward the UAV (flying east): closing.
   uav::Detection det = seen(0, 30.0, 0.2);
   det.velocity = uav::Vec2(-40.0, 0.0);
-  EXPECT_TRUE(uav::Avoider::closing(det, uav::Vec2(60, 0)));
-  EXPECT_DOUBLE_EQ(a.decide(std::vector{det}, uav::Vec2(60, 0)).speed, 60.0);
+  EXPECT_TRUE(uav::Avoider::closing(det, 0.0));
+  EXPECT_DOUBLE_EQ(a.decide(std::vector{det}, uav::Vec2(60, 0), 0.0).speed, 60.0);
   // Going away (east, slower than the UAV): not closing, Table 1's VerySlow applies.
   det.velocity = uav::Vec2(20.0, 0.0);
-  EXPECT_FALSE(uav::Avoider::closing(det, uav::Vec2(60, 0)));
-  EXPECT_NEAR(a.decide(std::vector{det}, uav::Vec2(60, 0)).speed, 15.0, 1e-12);
+  EXPECT_FALSE(uav::Avoider::closing(det, 0.0));
+  EXPECT_NEAR(a.decide(std::vector{det}, uav::Vec2(60, 0), 0.0).speed, 15.0, 1e-12);
   // escape_speed = 0 turns the rule off.
   uav::AvoiderParams p;
   p.escape_speed = 0.0;
   uav::Avoider plain = make(p);
   det.velocity = uav::Vec2(-40.0, 0.0);
-  EXPECT_NEAR(plain.decide(std::vector{det}, uav::Vec2(60, 0)).speed, 15.0, 1e-12);
+  EXPECT_NEAR(plain.decide(std::vector{det}, uav::Vec2(60, 0), 0.0).speed, 15.0, 1e-12);
 }
 
 TEST(Avoider, ParamsValidationNamesTheField) {

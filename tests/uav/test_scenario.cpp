@@ -89,10 +89,10 @@ TEST(Scenario, AllMotionsAndPathKindsRead) {
     "avoider": {"engage_distance": 120, "release_distance": 130, "escape_speed": 0},
     "rulebase": "/abs/rules.json",
     "obstacles": [
-      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "constant-velocity", "velocity": [1, 2]}},
-      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "waypoints", "waypoints": [[1, 1]], "speed": 3, "loop": true}},
-      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "pure-pursuit", "speed": 3, "max_turn_rate": 0.5}},
-      {"shape": {"radius": 5}, "position": [0, 0], "motion": {"type": "proportional-navigation", "speed": 3, "max_turn_rate": 0.5, "navigation_constant": 4}}
+      {"shape": {"radius": 5}, "position": [500, 500], "motion": {"type": "constant-velocity", "velocity": [1, 2]}},
+      {"shape": {"radius": 5}, "position": [500, 500], "motion": {"type": "waypoints", "waypoints": [[1, 1]], "speed": 3, "loop": true}},
+      {"shape": {"radius": 5}, "position": [500, 500], "motion": {"type": "pure-pursuit", "speed": 3, "max_turn_rate": 0.5}},
+      {"shape": {"radius": 5}, "position": [500, 500], "motion": {"type": "proportional-navigation", "speed": 3, "max_turn_rate": 0.5, "navigation_constant": 4}}
     ],
     "duration": 10, "seed": 7
   })";
@@ -148,14 +148,50 @@ TEST(Scenario, BadFilesNameThePointerAndTheValue) {
        "t.json: /seed: expected an integer >= 0, got -1"},
       {"\"duration\": 20", "\"duration\": 20, \"step\": 2",
        "t.json: /step: must be in (0, 1], got 2"},
-      {"\"name\": \"t\",", "\"name\": \"t\", \"name\": \"u\",", "t.json: duplicate key \"name\""},
+      {"\"name\": \"t\",", "\"name\": \"t\", \"name\": \"u\",",
+       "t.json: /name: duplicate key \"name\""},
       {"\"unicycle\"", "\"paper\"}, \"start\": {\"position\": [5, 0]",
-       "t.json: /start/position: the paper model starts at the origin (its departure point); "
-       "|p| is, got 5"},
+       "t.json: /start/position: the paper model starts at its departure point, the origin; this "
+       "start is [5, 0]"},
+      {"\"position\": [250, 0]}",
+       "\"position\": [250, 0]}, {\"shape\": {\"radius\": 20, "
+       "\"radius\": 2}, \"position\": [0, 0]}",
+       "t.json: /obstacles/1/shape/radius: duplicate key \"radius\""},
+      {"\"duration\": 20", "\"duration\": 1e400",
+       "t.json: malformed JSON: number overflow parsing '1e400'"},
+      {"\"position\": [250, 0]", "\"position\": [5, 0]",
+       "t.json: /obstacles/0: the UAV starts inside this obstacle's safety radius (distance -15 "
+       "ft, safety radius 10 ft)"},
+      {"\"position\": [250, 0]", "\"position\": [1e300, 0]",
+       "t.json: /obstacles/0/position: coordinates must be finite and at most 1e9 ft, got "
+       "[1e+300, 0]"},
+      {"\"duration\": 20", "\"duration\": 20, \"step\": 0.5",
+       "t.json: /step: the UAV can fly step x tracker speed_max = 75 ft between samples, more "
+       "than the safety radius (or 1 ft): an obstacle could be crossed unseen; got 0.5"},
+      {"\"duration\": 20", "\"duration\": 1e6",
+       "t.json: /duration: gives more than 1e6 steps of the step, got 1e+06"},
   };
   for (const BadCase& c : cases) {
     EXPECT_EQ(error_of(replaced(k_valid, c.from, c.to)), c.message) << c.to;
   }
+}
+
+TEST(Scenario, PartialStartKeepsThePathsOtherDefaults) {
+  std::string text = replaced(k_valid, "[[0, 0], [500, 0]]", "[[100, 100], [100, 600]]");
+  text = replaced(text, "\"position\": [250, 0]", "\"position\": [100, 350]");
+  text = replaced(text, "\"duration\": 20", "\"duration\": 20, \"start\": {\"speed\": 30}");
+  const uav::ScenarioSpec s = uav::scenario_from_json(text, FUZZYNAV_RULES_DIR, "t.json");
+  EXPECT_EQ(s.start_position, uav::Vec2(100, 100));
+  EXPECT_DOUBLE_EQ(s.start_heading, std::numbers::pi / 2.0);  // the path goes north
+  EXPECT_DOUBLE_EQ(s.start_speed, 30.0);
+}
+
+TEST(Scenario, PaperModelPathMustStartAtTheOrigin) {
+  std::string text = replaced(k_valid, "[[0, 0], [500, 0]]", "[[10, 0], [500, 0]]");
+  text = replaced(text, "\"unicycle\"", "\"paper\"");
+  EXPECT_EQ(error_of(text),
+            "t.json: /path/points/0: the paper model starts at its departure point, the origin; "
+            "this path starts at [10, 0]");
 }
 
 TEST(Scenario, MalformedJsonGivesLineAndColumn) {

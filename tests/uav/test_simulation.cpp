@@ -90,6 +90,42 @@ INSTANTIATE_TEST_SUITE_P(Shipped, SingleObstacle,
                                            "hostile_pursuit"),
                          [](const auto& p) { return p.param; });
 
+TEST(Simulation, Fig9dRejoinsBetweenItsTwoObstacles) {
+  const uav::Result r = uav::Simulation(shipped("fig9d")).run();
+  EXPECT_EQ(r.metrics.avoidances, 2u);
+  ASSERT_EQ(r.episodes.size(), 2u);
+  ASSERT_TRUE(r.episodes[0].rejoined.has_value());
+  EXPECT_LT(*r.episodes[0].rejoined, r.episodes[1].start);
+}
+
+TEST(Simulation, Fig9ePassesThroughTheGap) {
+  // Circles of radius 45 at y = 60 and y = -120: the gap is y in (15, -75) at x = 1000; its
+  // middle is y = -30. The weighted heading changes of the two balance there.
+  const uav::Result r = uav::Simulation(shipped("fig9e")).run();
+  const auto abeam = std::find_if(r.samples.begin(), r.samples.end(),
+                                  [](const uav::Sample& s) { return s.position.x() >= 1000.0; });
+  ASSERT_NE(abeam, r.samples.end());
+  EXPECT_LT(abeam->position.y(), 15.0 - 10.0);
+  EXPECT_GT(abeam->position.y(), -75.0 + 10.0);
+  EXPECT_NEAR(abeam->position.y(), -30.0, 15.0);
+}
+
+TEST(Simulation, NoisyRangeAtTheEngageDistanceDoesNotFlicker) {
+  // A 300 ft sensor sees the obstacle long before the 150 ft engage distance, and 5 ft of range
+  // noise makes d cross 150 ft back and forth for a while: the hysteresis (engage below 150,
+  // release only after 1 s with nothing below 175) must give one clean hand-over each way.
+  uav::ScenarioSpec spec = shipped("fig9a");
+  spec.sensor.range = 300.0;
+  spec.sensor.range_noise_sd = 5.0;
+  const uav::Result r = uav::Simulation(spec).run();
+  expect_successful_avoidance(spec, r, "fig9a, noisy 300 ft sensor");
+  EXPECT_EQ(r.metrics.mode_switches, 3u);
+  // Without the time hysteresis the noise does make it flicker (the test can fail).
+  spec.avoider.release_time = 0.0;
+  spec.avoider.release_distance = spec.avoider.engage_distance;
+  EXPECT_GT(uav::Simulation(spec).run().metrics.mode_switches, 3u);
+}
+
 class Fig9OtherModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Fig9OtherModel, TheUnicycleAvoidsTooWhereThePaperModelFlies) {
@@ -125,7 +161,7 @@ TEST_P(NoObstacles, ArcWithinAFootAfterTheTransient) {
   uav::ScenarioSpec spec = shipped("fig9a");
   spec.model = GetParam();
   spec.obstacles.clear();
-  // A quarter circle of radius 600 ft starting 25 ft off the path.
+  // A quarter circle of radius 600 ft.
   spec.path.kind = uav::PathKind::arc;
   spec.path.points = {uav::Vec2(0, 600)};
   spec.path.radius = 600;

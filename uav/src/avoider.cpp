@@ -101,27 +101,24 @@ AvoidanceDecision Avoider::command(double d, double alpha) const noexcept {
   return r;
 }
 
-double Avoider::relative_bearing(const Detection& detection, const Vec2& own_velocity) noexcept {
+double Avoider::relative_bearing(const Detection& detection, const Vec2& own_velocity,
+                                 double heading) noexcept {
   if (detection.velocity.x() == 0.0 && detection.velocity.y() == 0.0) return detection.alpha;
-  // alpha was measured from the heading h: the line of sight is at h + alpha. Measured from
-  // the relative velocity w instead, the bearing is alpha + h - atan2(w); h is the direction
-  // of own_velocity (the sensor looks along the course).
+  // The line of sight is at heading + alpha (the sensor measures from `heading`); measured
+  // from the relative velocity w instead, the bearing is heading + alpha - atan2(w).
   const Vec2 w = own_velocity - detection.velocity;
-  if (w.squaredNorm() == 0.0 || own_velocity.squaredNorm() == 0.0) return detection.alpha;
-  const double h = std::atan2(own_velocity.y(), own_velocity.x());
-  return wrap_angle(detection.alpha + h - std::atan2(w.y(), w.x()));
+  if (w.squaredNorm() == 0.0) return detection.alpha;
+  return wrap_angle(heading + detection.alpha - std::atan2(w.y(), w.x()));
 }
 
-bool Avoider::closing(const Detection& detection, const Vec2& own_velocity) noexcept {
+bool Avoider::closing(const Detection& detection, double heading) noexcept {
   if (detection.velocity.x() == 0.0 && detection.velocity.y() == 0.0) return false;
-  // Line of sight from the UAV to the point: at the course plus alpha.
-  const double h =
-      own_velocity.squaredNorm() > 0.0 ? std::atan2(own_velocity.y(), own_velocity.x()) : 0.0;
-  const double los = h + detection.alpha;
+  const double los = heading + detection.alpha;
   return detection.velocity.x() * std::cos(los) + detection.velocity.y() * std::sin(los) < 0.0;
 }
 
-AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const Vec2& own_velocity) {
+AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const Vec2& own_velocity,
+                                  double heading) {
   AvoidanceDecision best;
   if (detections.empty()) return best;
   double speed = std::numeric_limits<double>::infinity();
@@ -132,7 +129,7 @@ AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const V
     const Detection& det = detections[i];
     if (det.obstacle >= side_.size()) side_.resize(det.obstacle + 1, 0);
     signed char& side = side_[det.obstacle];
-    double alpha = relative_bearing(det, own_velocity);
+    double alpha = relative_bearing(det, own_velocity, heading);
     if (std::abs(alpha) <= params_.head_on_band) {
       // Near the nose: keep the side chosen before; exactly ahead counts as left.
       if (side == 0) side = alpha < 0.0 ? -1 : 1;
@@ -144,8 +141,8 @@ AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const V
     const AvoidanceDecision one = command(det.d, alpha);
     if (!one.valid) continue;
     const double w = 1.0 / std::pow(std::max(det.d, params_.weight_floor), 2);
-    speed = std::min(
-        speed, closing(det, own_velocity) ? std::max(one.speed, params_.escape_speed) : one.speed);
+    speed = std::min(speed,
+                     closing(det, heading) ? std::max(one.speed, params_.escape_speed) : one.speed);
     weighted += w * one.heading_change;
     total += w;
     if (w > heaviest) {

@@ -136,25 +136,46 @@ std::string line_column(std::string_view text, std::size_t offset) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-/// Parses, rejecting duplicate keys (nlohmann would keep the last one silently).
+/// Parses, rejecting duplicate keys (nlohmann would keep the last one silently) with their
+/// JSON pointer.
 Json parse(std::string_view text, const std::string& source) {
-  std::vector<std::unordered_set<std::string>> open;
+  struct Frame {
+    bool array = false;
+    std::size_t count = 0;  // arrays: elements read so far
+    std::string key;        // objects: the key being read
+    std::unordered_set<std::string> keys;
+  };
+  std::vector<Frame> open;
   std::string duplicate;
+  auto pointer = [&] {
+    std::string p;
+    for (std::size_t i = 0; i + 1 < open.size(); ++i) {
+      p = open[i].array ? child(p, open[i].count) : child(p, open[i].key);
+    }
+    return p;
+  };
   auto callback = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
     switch (event) {
       case Json::parse_event_t::object_start:
-        open.emplace_back();
+      case Json::parse_event_t::array_start:
+        open.push_back({event == Json::parse_event_t::array_start, 0, {}, {}});
         break;
       case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
         if (!open.empty()) open.pop_back();
+        if (!open.empty() && open.back().array) ++open.back().count;
         break;
       case Json::parse_event_t::key:
-        if (!open.empty() && !open.back().insert(parsed.get<std::string>()).second &&
-            duplicate.empty()) {
-          duplicate = parsed.get<std::string>();
+        if (!open.empty()) {
+          std::string key = parsed.get<std::string>();
+          if (!open.back().keys.insert(key).second && duplicate.empty()) {
+            duplicate = child(pointer(), key) + ": duplicate key \"" + key + "\"";
+          }
+          open.back().key = std::move(key);
         }
         break;
-      default:
+      case Json::parse_event_t::value:
+        if (!open.empty() && open.back().array) ++open.back().count;
         break;
     }
     return true;
@@ -171,8 +192,16 @@ Json parse(std::string_view text, const std::string& source) {
                              : what.find(": ", colon + 2) + 2);
     }
     throw Error(source + ":" + line_column(text, e.byte) + ": malformed JSON: " + what);
+  } catch (const Json::exception& e) {
+    // Other reader errors (a number beyond the double range): no position from nlohmann.
+    std::string what = e.what();
+    if (const auto end = what.find("] ");
+        what.starts_with("[json.exception.") && end != std::string::npos) {
+      what = what.substr(end + 2);
+    }
+    throw Error(source + ": malformed JSON: " + what);
   }
-  if (!duplicate.empty()) throw Error(source + ": duplicate key \"" + duplicate + "\"");
+  if (!duplicate.empty()) throw Error(source + ": " + duplicate);
   return doc;
 }
 
@@ -323,17 +352,10 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     s.description = r.string(*it, "/description");
   }
   if (const auto it = doc.find("vehicle"); it != doc.end()) read_vehicle(r, *it, "/vehicle", s);
-  if (const auto it = doc.find("start"); it != doc.end()) {
-    r.object(*it, "/start", {"position", "heading", "speed"});
-    if (const auto p = it->find("position"); p != it->end()) {
-      s.start_position = r.point(*p, "/start/position");
-    }
-    r.number(*it, "/start", "heading", s.start_heading);
-    r.number(*it, "/start", "speed", s.start_speed);
-  }
   read_path(r, r.need(doc, root, "path"), "/path", s.path);
-  if (!doc.contains("start")) {
-    // Default start: at the path's start, on its heading, at its speed.
+  {
+    // The start defaults to the path's start, its direction and its speed; "start" overrides
+    // any of the three.
     const Path path = [&] {
       try {
         return Path::from_spec(s.path);
@@ -345,6 +367,24 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     s.start_position = first.position;
     s.start_heading = std::atan2(first.velocity.y(), first.velocity.x());
     s.start_speed = s.path.speed;
+  }
+  const auto start = doc.find("start");
+  if (start != doc.end()) {
+    r.object(*start, "/start", {"position", "heading", "speed"});
+    if (const auto p = start->find("position"); p != start->end()) {
+      s.start_position = r.point(*p, "/start/position");
+    }
+    r.number(*start, "/start", "heading", s.start_heading);
+    r.number(*start, "/start", "speed", s.start_speed);
+  }
+  if (s.model == VehicleModel::paper && s.start_position.norm() > 0.0) {
+    const bool given = start != doc.end() && start->contains("position");
+    std::ostringstream os;
+    os << "the paper model starts at its departure point, the origin; "
+       << (given ? "this start is [" : "this path starts at [") << s.start_position.x() << ", "
+       << s.start_position.y() << "]";
+    r.fail(given ? "/start/position" : (s.path.kind == PathKind::arc ? "/path" : "/path/points/0"),
+           os.str());
   }
   if (const auto it = doc.find("tracker"); it != doc.end()) {
     r.object(*it, "/tracker",

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -17,13 +18,13 @@ constexpr double k_abeam = std::numbers::pi / 2.0 - 1e-9;
 /// Bearings closer than this to the nose are in front (alpha's Heading and Fit terms), rad.
 constexpr double k_front = std::numbers::pi / 4.0;
 
-[[noreturn]] void bad(std::string_view pointer, std::string_view what, double value) {
+[[noreturn]] void bad(const std::string& pointer, std::string_view what, double value) {
   std::ostringstream os;
   os << pointer << ": " << what << ", got " << value;
   throw Error(os.str());
 }
 
-void positive(std::string_view pointer, double value) {
+void positive(const std::string& pointer, double value) {
   if (!(std::isfinite(value) && value > 0.0)) bad(pointer, "must be positive and finite", value);
 }
 
@@ -34,6 +35,62 @@ void located(std::string_view pointer, F&& check) {
     check();
   } catch (const Error& e) {
     throw Error(std::string(pointer) + ": " + e.what());
+  }
+}
+
+constexpr double k_max_coordinate = 1e9;  // ft
+constexpr double k_max_speed = 1e5;       // ft/s
+constexpr double k_max_size = 1e7;        // ft
+constexpr std::size_t k_max_obstacles = 1000;
+constexpr std::size_t k_max_vertices = 1000;
+constexpr double k_max_steps = 1e6;
+constexpr double k_max_logged = 2e7;
+
+void coordinate(const std::string& pointer, const Vec2& p) {
+  if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= k_max_coordinate)) {
+    std::ostringstream os;
+    os << pointer << ": coordinates must be finite and at most 1e9 ft, got [" << p.x() << ", "
+       << p.y() << "]";
+    throw Error(os.str());
+  }
+}
+
+/// Magnitude limits beyond the obstacle's own validation (which checks finiteness and shape).
+void validate_obstacle(const ObstacleSpec& o, const std::string& where) {
+  uav::validate(o, where);
+  coordinate(where + "/position", o.position);
+  if (const auto* c = std::get_if<CircleShape>(&o.shape); c && c->radius > k_max_size) {
+    bad(where + "/shape/radius", "must be at most 1e7 ft", c->radius);
+  }
+  if (const auto* poly = std::get_if<PolygonShape>(&o.shape)) {
+    if (poly->vertices.size() > k_max_vertices) {
+      bad(where + "/shape/vertices", "at most 1000 vertices, got",
+          static_cast<double>(poly->vertices.size()));
+    }
+    for (std::size_t v = 0; v < poly->vertices.size(); ++v) {
+      if (poly->vertices[v].cwiseAbs().maxCoeff() > k_max_size) {
+        bad(where + "/shape/vertices/" + std::to_string(v), "must be within 1e7 ft of the origin",
+            poly->vertices[v].cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  const double speed = std::visit(
+      [](const auto& m) -> double {
+        using M = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<M, StaticMotion>) {
+          return 0.0;
+        } else if constexpr (std::is_same_v<M, ConstantVelocityMotion>) {
+          return m.velocity.norm();
+        } else {
+          return m.speed;
+        }
+      },
+      o.motion);
+  if (!(speed <= k_max_speed)) bad(where + "/motion/speed", "must be at most 1e5 ft/s", speed);
+  if (const auto* w = std::get_if<WaypointMotion>(&o.motion)) {
+    for (std::size_t i = 0; i < w->waypoints.size(); ++i) {
+      coordinate(where + "/motion/waypoints/" + std::to_string(i), w->waypoints[i]);
+    }
   }
 }
 
@@ -49,14 +106,15 @@ State initial_state(const ScenarioSpec& spec) {
 /// is X' = J (v, theta'), so the wanted velocity w = speed (cos, sin)(course + dtheta) needs
 /// v = w . e_r and theta' = w . e_theta / l; the heading hold turns at theta' in steady state
 /// when theta_c - theta = (b1 / b0) theta'.
-Command avoid_command(const Autopilot& ap, const State& s, const AvoidanceDecision& d) {
+Command avoid_command(const Autopilot& ap, const State& s, const AvoidanceDecision& d,
+                      double singular_radius) {
   if (const auto* u = std::get_if<UnicycleState>(&s)) {
     return {d.speed, u->psi + d.heading_change};
   }
   const auto& p = std::get<PaperState>(s);
   const double relative = wrap_angle(course(s) + d.heading_change - p.theta);
   const double radial = d.speed * std::cos(relative);
-  const double rate = d.speed * std::sin(relative) / std::max(p.l, 1.0);
+  const double rate = d.speed * std::sin(relative) / std::max(p.l, singular_radius);
   return {radial, p.theta + ap.b1() / ap.b0() * rate};
 }
 
@@ -87,35 +145,83 @@ const char* to_string(Mode mode) noexcept {
 
 void ScenarioSpec::validate() const {
   located("/vehicle", [&] { autopilot.validate(); });
-  if (!start_position.allFinite()) bad("/start/position", "must be finite", start_position.x());
+  coordinate("/start/position", start_position);
   if (!std::isfinite(start_heading)) bad("/start/heading", "must be finite", start_heading);
-  if (!(std::isfinite(start_speed) && start_speed >= 0.0)) {
-    bad("/start/speed", "must be finite and >= 0", start_speed);
+  if (!(std::isfinite(start_speed) && start_speed >= 0.0 && start_speed <= k_max_speed)) {
+    bad("/start/speed", "must be in [0, 1e5] ft/s", start_speed);
   }
   if (model == VehicleModel::paper && start_position.norm() > 0.0) {
     // The paper's model is polar about the departure point: it starts there.
-    bad("/start/position", "the paper model starts at the origin (its departure point); |p| is",
-        start_position.norm());
+    std::ostringstream os;
+    os << "/start/position: the paper model starts at its departure point, the origin; this "
+          "start is ["
+       << start_position.x() << ", " << start_position.y() << "]";
+    throw Error(os.str());
   }
   located("/path", [&] { (void)Path::from_spec(path); });
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    coordinate("/path/points/" + std::to_string(i), path.points[i]);
+  }
+  if (path.speed > k_max_speed) bad("/path/speed", "must be at most 1e5 ft/s", path.speed);
+  if (path.kind == PathKind::arc && path.radius > k_max_coordinate) {
+    bad("/path/radius", "must be at most 1e9 ft", path.radius);
+  }
   located("/tracker", [&] { tracker.validate(); });
+  if (tracker.limits.speed_max > k_max_speed) {
+    bad("/tracker/speed_max", "must be at most 1e5 ft/s", tracker.limits.speed_max);
+  }
   uav::validate(sensor, "/sensor");
   avoider.validate("/avoider");
+  if (obstacles.size() > k_max_obstacles) {
+    bad("/obstacles", "at most 1000 obstacles, got", static_cast<double>(obstacles.size()));
+  }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    uav::validate(obstacles[i], "/obstacles/" + std::to_string(i));
+    const std::string where = "/obstacles/" + std::to_string(i);
+    validate_obstacle(obstacles[i], where);
   }
   positive("/duration", duration);
   if (!(std::isfinite(step) && step > 0.0 && step <= 1.0)) bad("/step", "must be in (0, 1]", step);
-  if (duration / step > 1e7) bad("/step", "gives more than 1e7 steps for the duration", step);
-  if (!(std::isfinite(safety_radius) && safety_radius >= 0.0)) {
-    bad("/safety_radius", "must be finite and >= 0", safety_radius);
+  const double steps = duration / step;
+  if (steps > k_max_steps) bad("/duration", "gives more than 1e6 steps of the step", duration);
+  if (steps * (1.0 + static_cast<double>(obstacles.size())) > k_max_logged) {
+    bad("/duration",
+        "steps x (1 + obstacles) must be at most 2e7 (the log's size); shorten the run or "
+        "lengthen the step, got",
+        steps * (1.0 + static_cast<double>(obstacles.size())));
+  }
+  if (!(std::isfinite(safety_radius) && safety_radius >= 0.0 &&
+        safety_radius <= k_max_coordinate)) {
+    bad("/safety_radius", "must be in [0, 1e9] ft", safety_radius);
+  }
+  // Collisions are checked at the samples: the UAV must not cover more than the safety
+  // radius (at least 1 ft) between two of them.
+  const double hop = step * tracker.limits.speed_max;
+  if (hop > std::max(safety_radius, 1.0)) {
+    std::ostringstream os;
+    os << "/step: the UAV can fly step x tracker speed_max = " << hop
+       << " ft between samples, more than the safety radius (or 1 ft): an obstacle could be "
+          "crossed unseen; got "
+       << step;
+    throw Error(os.str());
   }
   positive("/rejoin_tolerance", rejoin_tolerance);
   positive("/arrival_radius", arrival_radius);
+  // The UAV must start clear of every obstacle, by the safety radius.
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle o(obstacles[i]);
+    const double gap = o.signed_distance(start_position);
+    if (gap < safety_radius) {
+      std::ostringstream os;
+      os << "/obstacles/" << i << ": the UAV starts " << (gap < 0.0 ? "inside" : "within")
+         << " this obstacle's safety radius (distance " << gap << " ft, safety radius "
+         << safety_radius << " ft)";
+      throw Error(os.str());
+    }
+  }
 }
 
 Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
-                        const std::vector<Sample>& samples, std::vector<Episode>& episodes) {
+                        const std::vector<Sample>& samples, const std::vector<Episode>& episodes) {
   Metrics m;
   m.min_clearance = std::numeric_limits<double>::infinity();
   m.avoidances = episodes.size();
@@ -124,12 +230,16 @@ Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
   double flown = 0.0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[k];
-    m.min_clearance = std::min(m.min_clearance, s.nearest);
-    if (s.nearest < 0.0) m.collision = true;
+    // A non-finite distance (an obstacle state gone to NaN) counts as a collision: never a
+    // silently good clearance.
+    if (!(s.nearest >= 0.0)) m.collision = true;
+    m.min_clearance = std::isnan(s.nearest) ? -std::numeric_limits<double>::infinity()
+                                            : std::min(m.min_clearance, s.nearest);
     sum_sq += s.cross_track * s.cross_track;
     m.cross_track_max = std::max(m.cross_track_max, std::abs(s.cross_track));
-    if (s.mode == Mode::avoid) m.time_avoiding += spec.step;
     if (k > 0) {
+      // Over the interval before sample k, the mode of sample k - 1 was in force.
+      if (samples[k - 1].mode == Mode::avoid) m.time_avoiding += s.t - samples[k - 1].t;
       flown += (s.position - samples[k - 1].position).norm();
       if (s.mode != samples[k - 1].mode) ++m.mode_switches;
     }
@@ -140,7 +250,7 @@ Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
   m.cross_track_rms = std::sqrt(sum_sq / static_cast<double>(samples.size()));
   m.path_length_ratio = flown / path.length();
   m.duration = samples.back().t;
-  for (Episode& e : episodes) {
+  for (const Episode& e : episodes) {
     if (!e.rejoined) {
       m.rejoined = false;
       continue;
@@ -170,6 +280,7 @@ Simulation::Simulation(ScenarioSpec spec, Avoider avoider)
 
 Command Simulation::guard(const State& s, const Command& u,
                           std::span<const Detection> detections) const {
+  const Vec2 vel = velocity(s);
   // The change of course the command asks for: the unicycle's heading is its course; the
   // paper model settles at theta' = (b0 / b1)(theta_c - theta), moving along
   // J (v_c, theta') = theta + atan2(l theta', v_c).
@@ -188,15 +299,18 @@ Command Simulation::guard(const State& s, const Command& u,
   double hi = std::numbers::pi;
   for (const Detection& d : detections) {
     if (!(d.d < spec_.avoider.engage_distance)) continue;
-    if (d.alpha >= 0.0) {
-      hi = std::min(hi, d.alpha - std::numbers::pi / 2.0);
+    // In the obstacle's frame, as the threat test sees it (the sensor's alpha when static).
+    const double alpha = Avoider::relative_bearing(d, vel, now);
+    if (alpha >= 0.0) {
+      hi = std::min(hi, alpha - std::numbers::pi / 2.0);
     } else {
-      lo = std::max(lo, d.alpha + std::numbers::pi / 2.0);
+      lo = std::max(lo, alpha + std::numbers::pi / 2.0);
     }
   }
   if (wanted >= lo && wanted <= hi) return u;
   const double allowed = lo > hi ? 0.5 * (lo + hi) : std::clamp(wanted, lo, hi);
-  return saturate(avoid_command(spec_.autopilot, s, {spec_.path.speed, allowed, 0, true}),
+  return saturate(avoid_command(spec_.autopilot, s, {spec_.path.speed, allowed, 0, true},
+                                spec_.tracker.singular_radius),
                   unwrapped_heading(s), spec_.tracker.limits);
 }
 
@@ -224,8 +338,8 @@ Result Simulation::run() {
   std::vector<Detection> detections;
   detections.reserve(obstacles.size());
   Mode mode = Mode::track;
-  double t_ref = 0.0;  // where on the path's timetable the reference is
-  double clear_for = 0.0;
+  double t_ref = 0.0;                 // where on the path's timetable the reference is
+  std::optional<double> clear_since;  // avoid mode: when the last threat was lost
   double last_avoid_speed = spec_.path.speed;
 
   for (std::size_t k = 0; k <= steps; ++k) {
@@ -245,7 +359,7 @@ Result Simulation::run() {
     double nearest_seen = std::numeric_limits<double>::infinity();
     double nearest_front = std::numeric_limits<double>::infinity();
     for (const Detection& d : detections) {
-      const double bearing = std::abs(Avoider::relative_bearing(d, vel));
+      const double bearing = std::abs(Avoider::relative_bearing(d, vel, dir));
       if (bearing < k_abeam) nearest_seen = std::min(nearest_seen, d.d);
       if (bearing < k_front) nearest_front = std::min(nearest_front, d.d);
     }
@@ -255,13 +369,13 @@ Result Simulation::run() {
         // Engaging again before the path was rejoined continues the same episode.
         if (mode == Mode::track) result.episodes.push_back({t, t, std::nullopt});
         mode = Mode::avoid;
-        clear_for = 0.0;
+        clear_since.reset();
       }
     } else if (nearest_seen < spec_.avoider.release_distance) {
-      clear_for = 0.0;
+      clear_since.reset();
     } else {
-      clear_for += dt;
-      if (clear_for >= spec_.avoider.release_time - 1e-12) {
+      if (!clear_since) clear_since = t;
+      if (t - *clear_since >= spec_.avoider.release_time - 1e-9) {
         mode = Mode::rejoin;
         result.episodes.back().end = t;
         // The reference restarts beside the UAV: the tracker rejoins the path, it does not
@@ -291,18 +405,19 @@ Result Simulation::run() {
       result.obstacle_poses[i].push_back({obstacles[i].position(), obstacles[i].heading()});
     }
     if (k == steps) break;
-    if (t_ref >= path_.duration() && arrived_at(path_, pos, spec_.arrival_radius)) break;
+    if (arrived_at(path_, pos, spec_.arrival_radius)) break;  // the arrival_time metric
 
     Command u;
     if (mode == Mode::avoid) {
-      const AvoidanceDecision d = avoider_.decide(detections, vel);
+      const AvoidanceDecision d = avoider_.decide(detections, vel, dir);
       if (d.valid) {
         last_avoid_speed = d.speed;
-        u = saturate(avoid_command(spec_.autopilot, state, d), unwrapped_heading(state),
-                     spec_.tracker.limits);
+        u = saturate(avoid_command(spec_.autopilot, state, d, spec_.tracker.singular_radius),
+                     unwrapped_heading(state), spec_.tracker.limits);
       } else {
         // Nothing in view while waiting out release_time: hold the course and the speed.
-        u = saturate(avoid_command(spec_.autopilot, state, {last_avoid_speed, 0.0, 0, true}),
+        u = saturate(avoid_command(spec_.autopilot, state, {last_avoid_speed, 0.0, 0, true},
+                                   spec_.tracker.singular_radius),
                      unwrapped_heading(state), spec_.tracker.limits);
       }
     } else {

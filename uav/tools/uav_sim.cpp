@@ -164,6 +164,8 @@ int run(const Arguments& a) {
       sims.emplace_back(spec);
     } catch (const fuzzy::Error& e) {
       throw uav::Error(file + ": /rulebase: " + e.what());
+    } catch (const uav::Error& e) {  // the rulebase lacks the avoider's variables
+      throw uav::Error(file + ": /rulebase: " + e.what());
     }
     specs.push_back(std::move(spec));
   }

@@ -60,18 +60,21 @@ class Avoider {
   /// The raw controller output for one reading: {v, dtheta}. alpha is wrapped first. No state.
   [[nodiscard]] AvoidanceDecision command(double d, double alpha) const noexcept;
   /// The combined decision for the detections of one sensor sweep by a UAV moving with
-  /// `own_velocity` (world frame); updates the side memory. The rules are applied in each
+  /// `own_velocity` (world frame), the sensor looking along `heading` (the angle its alphas
+  /// are measured from: the course); updates the side memory. The rules are applied in each
   /// obstacle's frame: alpha is the bearing relative to the UAV's velocity relative to the
-  /// obstacle, own_velocity - detection.velocity, which for a static obstacle is the
-  /// direction of motion (docs/uav.md, "Moving obstacles"). Allocation-free once the memory
-  /// has grown to the largest obstacle index seen.
-  AvoidanceDecision decide(std::span<const Detection> detections, const Vec2& own_velocity);
-  /// The bearing the rules see for `detection`: as above, wrapped to (-pi, pi].
-  [[nodiscard]] static double relative_bearing(const Detection& detection,
-                                               const Vec2& own_velocity) noexcept;
+  /// obstacle, own_velocity - detection.velocity, which for a static obstacle is the sensor's
+  /// alpha (docs/uav.md, "Moving obstacles"). Allocation-free once the memory has grown to the
+  /// largest obstacle index seen.
+  AvoidanceDecision decide(std::span<const Detection> detections, const Vec2& own_velocity,
+                           double heading);
+  /// The bearing the rules see for `detection`, as above, wrapped to (-pi, pi]; the sensor's
+  /// alpha for a static obstacle or when the relative velocity is zero.
+  [[nodiscard]] static double relative_bearing(const Detection& detection, const Vec2& own_velocity,
+                                               double heading) noexcept;
   /// Whether the obstacle of `detection` moves toward the UAV (its velocity has a component
-  /// against the line of sight); false for a static one.
-  [[nodiscard]] static bool closing(const Detection& detection, const Vec2& own_velocity) noexcept;
+  /// against the line of sight heading + alpha); false for a static one.
+  [[nodiscard]] static bool closing(const Detection& detection, double heading) noexcept;
   /// Forgets the chosen sides.
   void reset() noexcept;
 

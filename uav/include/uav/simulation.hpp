@@ -107,7 +107,8 @@ struct Result {
 ///
 /// Per step of length `step`: sense (sensor heading = course()), arbitrate, command (avoider or
 /// tracker; both saturated by the tracker's limits), log, then advance the UAV (RK4) and the
-/// obstacles. The run stops at `duration` or one step after arrival.
+/// obstacles. The run stops at `duration` or at the first sample that arrives (within
+/// arrival_radius of the path's end, near the end along the path too).
 class Simulation {
  public:
   /// Validates the spec, loads the rulebase from spec.rulebase; uav::Error / fuzzy::Error.
@@ -138,6 +139,6 @@ class Simulation {
 /// The metrics of `samples` (and the episodes) for a scenario; used by run() and by tests.
 [[nodiscard]] Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
                                       const std::vector<Sample>& samples,
-                                      std::vector<Episode>& episodes);
+                                      const std::vector<Episode>& episodes);
 
 }  // namespace uav
