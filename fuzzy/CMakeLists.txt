@@ -3,7 +3,12 @@ add_library(fuzzynav_fuzzy
   src/defuzzify.cpp
   src/engine.cpp
   src/engine_spec.cpp
+  src/fcl.cpp
+  src/fis.cpp
+  src/fll.cpp
+  src/function.cpp
   src/hedge.cpp
+  src/interop_common.cpp
   src/json.cpp
   src/norm.cpp
   src/rule.cpp

@@ -21,6 +21,7 @@
 #include <numbers>
 
 #include "compiled_term.hpp"
+#include "function.hpp"
 
 namespace fuzzy::detail {
 
@@ -74,6 +75,10 @@ inline double membership(const CompiledTerm& t, double x, const double* pool,
       for (std::uint32_t i = 0; i < n; ++i) sum += c[i] * inputs[i];
       return h * (sum + c[n]);
     }
+    case Shape::function:
+      // The program reads its variables from `inputs` (the engine lays the
+      // inputs, then the outputs, there).
+      return h * eval_function(pool + t.offset, t.count, x, inputs);
     default:
       break;
   }
@@ -213,6 +218,7 @@ inline double membership(const CompiledTerm& t, double x, const double* pool,
       return h * discrete_membership(pool + t.offset, t.count, x);
     case Shape::constant:
     case Shape::linear:
+    case Shape::function:
       break;  // handled above
   }
   return std::numeric_limits<double>::quiet_NaN();

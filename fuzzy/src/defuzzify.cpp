@@ -498,8 +498,9 @@ double weighted(const Engine::Impl& im, std::size_t o, std::span<const Activated
   for (const Activated& a : acts) {
     const CompiledTerm& t = im.output_terms[a.term];
     const double z = im.output_term_tsukamoto[a.term] != 0
-                         ? tsukamoto(t, a.degree, co.min, co.max, im.pool.data())
-                         : membership(t, 0.0, im.pool.data(), inputs);
+                         ? (im.fuzzylite ? tsukamoto_fuzzylite(t, a.degree, co.min, co.max)
+                                         : tsukamoto(t, a.degree, co.min, co.max, im.pool.data()))
+                         : membership(t, a.degree, im.pool.data(), inputs);
     sum_wz += a.degree * z;
     sum_w += a.degree;
   }

@@ -21,6 +21,8 @@ namespace {
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t k_stack_scratch = 32 * 1024;
 constexpr std::size_t k_max_stack = 256;
+/// fuzzylite's tolerance (fuzzylite::macheps) in its comparisons.
+constexpr double k_fuzzylite_epsilon = 1e-6;
 
 std::uint32_t u32(std::size_t n) {
   if (n > 0xfffffff0u) throw Error("rulebase too large to compile (more than 2^32 elements)");
@@ -30,6 +32,27 @@ std::uint32_t u32(std::size_t n) {
 // Emits `e` in postfix order; returns the stack depth it needs.
 std::size_t emit(const detail::ResolvedExpression& e, Engine::Impl& im,
                  std::vector<std::uint32_t>& used_inputs) {
+  if (e.kind == RuleExpression::Kind::proposition && e.prop.output) {
+    // fuzzylite's chained engines: the degree the output's term was
+    // activated to by the rules before this one.
+    detail::RuleOp op;
+    op.code = detail::RuleOp::output_proposition;
+    op.output = u32(e.prop.variable);
+    if (!im.spec.outputs[e.prop.variable].enabled) {
+      op.code = detail::RuleOp::proposition;
+      op.membership = detail::k_disabled;
+    } else if (e.prop.term) {
+      op.membership = u32(im.outputs[e.prop.variable].term_begin + *e.prop.term);
+    } else {
+      op.membership = detail::k_any;
+    }
+    op.hedge_offset = u32(im.hedges.size());
+    if (e.prop.hedges.size() > 255) throw Error("more than 255 hedges in a proposition");
+    op.hedge_count = static_cast<std::uint8_t>(e.prop.hedges.size());
+    im.hedges.insert(im.hedges.end(), e.prop.hedges.begin(), e.prop.hedges.end());
+    im.ops.push_back(op);
+    return 1;
+  }
   if (e.kind == RuleExpression::Kind::proposition) {
     detail::RuleOp op;
     op.code = detail::RuleOp::proposition;
@@ -71,6 +94,13 @@ void compile(Engine::Impl& im) {
   // Validates everything and resolves names to indices (throws Error).
   std::vector<detail::ResolvedRule> resolved = detail::resolve_rules(spec);
   im.type = infer_type(spec);
+  im.fuzzylite = spec.compatibility == Compatibility::fuzzylite;
+
+  // The variables a function term reads: the inputs, then the outputs.
+  std::vector<std::string> input_names, all_names;
+  for (const InputVariable& in : spec.inputs) input_names.push_back(in.name);
+  all_names = input_names;
+  for (const OutputVariable& out : spec.outputs) all_names.push_back(out.name);
 
   for (const InputVariable& in : spec.inputs) {
     detail::CompiledInput ci;
@@ -78,7 +108,9 @@ void compile(Engine::Impl& im) {
     ci.max = in.max;
     ci.lock_range = in.lock_range;
     ci.term_begin = u32(im.input_terms.size());
-    for (const Term& t : in.terms) im.input_terms.push_back(detail::compile_term(t, im.pool));
+    for (const Term& t : in.terms) {
+      im.input_terms.push_back(detail::compile_term(t, im.pool, input_names));
+    }
     ci.term_end = u32(im.input_terms.size());
     im.inputs.push_back(ci);
   }
@@ -89,6 +121,7 @@ void compile(Engine::Impl& im) {
     co.max = out.max;
     co.enabled = out.enabled;
     co.lock_range = out.lock_range;
+    co.lock_previous = out.lock_previous;
     co.has_aggregation = out.aggregation.has_value();
     co.aggregation = out.aggregation.value_or(SNorm::maximum);
     co.defuzzifier = out.defuzzifier;
@@ -96,7 +129,7 @@ void compile(Engine::Impl& im) {
     co.default_value = out.default_value;
     co.term_begin = u32(im.output_terms.size());
     for (const Term& t : out.terms) {
-      im.output_terms.push_back(detail::compile_term(t, im.pool));
+      im.output_terms.push_back(detail::compile_term(t, im.pool, all_names));
       bool tsukamoto = false;
       if (out.weighted_type == WeightedType::tsukamoto) tsukamoto = true;
       if (out.weighted_type == WeightedType::automatic) tsukamoto = !is_takagi_sugeno(t.shape);
@@ -200,8 +233,8 @@ void compile(Engine::Impl& im) {
   im.n_activated = acts;
   im.n_breakpoints = breakpoints;
   im.n_sweep = sweep;
-  const std::size_t doubles = im.inputs.size() + im.input_terms.size() + 2 * im.rules.size() +
-                              im.n_breakpoints + 2 * im.n_sweep;
+  const std::size_t doubles = im.inputs.size() + im.outputs.size() + im.input_terms.size() +
+                              2 * im.rules.size() + im.n_breakpoints + 2 * im.n_sweep;
   std::size_t bytes = align_up(doubles * sizeof(double), 64);
   bytes += align_up(acts * sizeof(detail::Activated), 64);
   bytes += align_up((im.n_sweep + im.outputs.size()) * sizeof(std::uint32_t), 64);
@@ -231,7 +264,7 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
     p += n * sizeof(double);
     return d;
   };
-  s.values = take_doubles(inputs.size());
+  s.values = take_doubles(inputs.size() + outputs.size());
   s.memberships = take_doubles(input_terms.size());
   s.strengths = take_doubles(rules.size());
   s.activations = take_doubles(rules.size());
@@ -260,8 +293,25 @@ double apply_hedges(const Engine::Impl& im, std::uint32_t offset, std::uint8_t c
   return x;
 }
 
+// The degree output term `term` has been activated to so far: its
+// activations folded by the output's aggregation (summed without one), as
+// fuzzylite's Aggregated::activationDegree.
+double output_degree(const Engine::Impl& im, std::uint32_t output, std::uint32_t term,
+                     const Scratch& s) noexcept {
+  const CompiledOutput& co = im.outputs[output];
+  const Activated* acts = s.activated + co.act_offset;
+  double result = 0.0;
+  for (std::uint32_t k = 0; k < s.counts[output]; ++k) {
+    if (acts[k].term != term) continue;
+    result = co.has_aggregation ? detail::snorm(co.aggregation, result, acts[k].degree)
+                                : result + acts[k].degree;
+  }
+  return result;
+}
+
 double antecedent(const Engine::Impl& im, const CompiledRule& r, const CompiledBlock& b,
-                  const double* mu) noexcept {
+                  const Scratch& s) noexcept {
+  const double* mu = s.memberships;
   double stack[k_max_stack];
   std::size_t top = 0;
   for (std::uint32_t i = r.op_begin; i < r.op_end; ++i) {
@@ -273,6 +323,12 @@ double antecedent(const Engine::Impl& im, const CompiledRule& r, const CompiledB
           break;
         }
         double m = op.membership == k_any ? 1.0 : mu[op.membership];
+        if (op.hedge_count != 0) m = apply_hedges(im, op.hedge_offset, op.hedge_count, m);
+        stack[top++] = m;
+        break;
+      }
+      case RuleOp::output_proposition: {
+        double m = op.membership == k_any ? 1.0 : output_degree(im, op.output, op.membership, s);
         if (op.hedge_count != 0) m = apply_hedges(im, op.hedge_offset, op.hedge_count, m);
         stack[top++] = m;
         break;
@@ -378,8 +434,75 @@ void activate(const CompiledBlock& b, const double* strength, double* act) noexc
 
 }  // namespace
 
-void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s) noexcept {
+namespace {
+
+// Adds the activations of rule r (activated to degree a) to its outputs.
+void trigger(const Engine::Impl& im, std::size_t r, double a, Scratch& s) noexcept {
+  const CompiledRule& rule = im.rules[r];
+  const TNorm implication = im.blocks[rule.block].implication;
+  double carried = a;  // fuzzylite: a consequent's hedges carry over to the next ones
+  for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
+    const CompiledConsequent& cc = im.consequents[c];
+    const CompiledOutput& co = im.outputs[cc.output];
+    if (!co.enabled) continue;
+    double d = im.fuzzylite ? carried : a;
+    if (cc.hedge_count != 0) d = apply_hedges(im, cc.hedge_offset, cc.hedge_count, d);
+    carried = d;
+    if (!(d > 0.0)) continue;
+    Activated* acts = s.activated + co.act_offset;
+    std::uint32_t& n = s.counts[cc.output];
+    // Activations of one term combine exactly when the aggregation allows
+    // it: max_i I(d_i, mu) = I(max_i d_i, mu) for any monotone implication;
+    // weighted defuzzifiers with an aggregation combine weights by it.
+    // Weighted defuzzifiers never use the implication, so it does not
+    // separate their activations; integral ones merge per (term, implication).
+    const bool integral = is_integral(co.defuzzifier);
+    const bool merge = co.has_aggregation && (!integral || co.aggregation == SNorm::maximum);
+    if (merge) {
+      std::int32_t& slot = s.slots[cc.term];
+      std::int32_t found = -1;
+      if (slot >= 0) {
+        if (!integral || acts[slot].implication == implication) {
+          found = slot;
+        } else {
+          // Rare: the term fired from blocks with different implications.
+          for (std::uint32_t k = 0; k < n; ++k) {
+            if (acts[k].term == cc.term && acts[k].implication == implication) {
+              found = static_cast<std::int32_t>(k);
+            }
+          }
+        }
+      }
+      if (found >= 0) {
+        acts[found].degree = detail::snorm(co.aggregation, acts[found].degree, d);
+        continue;
+      }
+      if (slot < 0) slot = static_cast<std::int32_t>(n);
+    }
+    acts[n++] = Activated{d, cc.term, implication};
+  }
+}
+
+double strength(const Engine::Impl& im, std::size_t r, bool any_nan, const Scratch& s) noexcept {
+  const CompiledRule& rule = im.rules[r];
+  double w = rule.weight * antecedent(im, rule, im.blocks[rule.block], s);
+  if (any_nan) {
+    for (std::uint32_t k = rule.input_begin; k < rule.input_end; ++k) {
+      if (std::isnan(s.values[im.rule_inputs[k]])) w = 0.0;
+    }
+  }
+  if (std::isnan(w)) return 0.0;
+  // fuzzylite fires a rule only when Op::isGt(strength, 0): at least 1e-6.
+  if (im.fuzzylite && w < k_fuzzylite_epsilon) return 0.0;
+  return w;
+}
+
+}  // namespace
+
+void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s,
+         const double* previous) noexcept {
   const std::size_t n_in = im.inputs.size();
+  const std::size_t n_out = im.outputs.size();
   bool any_nan = false;
   for (std::size_t i = 0; i < n_in; ++i) {
     const CompiledInput& ci = im.inputs[i];
@@ -390,74 +513,42 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
       x = std::clamp(x, ci.min, ci.max);
     }
     s.values[i] = x;
+  }
+  for (std::size_t o = 0; o < n_out; ++o) s.values[n_in + o] = k_nan;
+  // Function terms of an input may read every input: memberships come after.
+  for (std::size_t i = 0; i < n_in; ++i) {
+    const CompiledInput& ci = im.inputs[i];
+    const double x = s.values[i];
     for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
       s.memberships[t] =
           std::isnan(x) ? 0.0 : membership(im.input_terms[t], x, im.pool.data(), s.values);
     }
   }
 
-  const std::size_t n_rules = im.rules.size();
-  for (std::size_t r = 0; r < n_rules; ++r) {
-    const CompiledRule& rule = im.rules[r];
-    double w = rule.weight * antecedent(im, rule, im.blocks[rule.block], s.memberships);
-    if (any_nan) {
-      for (std::uint32_t k = rule.input_begin; k < rule.input_end; ++k) {
-        if (std::isnan(s.values[im.rule_inputs[k]])) w = 0.0;
-      }
-    }
-    s.strengths[r] = std::isnan(w) ? 0.0 : w;
-  }
-  for (const CompiledBlock& b : im.blocks) activate(b, s.strengths, s.activations);
-
-  const std::size_t n_out = im.outputs.size();
   for (std::size_t o = 0; o < n_out; ++o) {
     s.counts[o] = 0;
     const CompiledOutput& co = im.outputs[o];
     for (std::uint32_t t = co.term_begin; t < co.term_end; ++t) s.slots[t] = -1;
   }
-  for (std::size_t r = 0; r < n_rules; ++r) {
-    const double a = s.activations[r];
-    if (!(a > 0.0)) continue;
-    const CompiledRule& rule = im.rules[r];
-    const TNorm implication = im.blocks[rule.block].implication;
-    for (std::uint32_t c = rule.consequent_begin; c < rule.consequent_end; ++c) {
-      const CompiledConsequent& cc = im.consequents[c];
-      const CompiledOutput& co = im.outputs[cc.output];
-      if (!co.enabled) continue;
-      double d = a;
-      if (cc.hedge_count != 0) d = apply_hedges(im, cc.hedge_offset, cc.hedge_count, d);
-      if (!(d > 0.0)) continue;
-      Activated* acts = s.activated + co.act_offset;
-      std::uint32_t& n = s.counts[cc.output];
-      // Activations of one term combine exactly when the aggregation allows
-      // it: max_i I(d_i, mu) = I(max_i d_i, mu) for any monotone implication;
-      // weighted defuzzifiers with an aggregation combine weights by it.
-      // Weighted defuzzifiers never use the implication, so it does not
-      // separate their activations; integral ones merge per (term, implication).
-      const bool integral = is_integral(co.defuzzifier);
-      const bool merge = co.has_aggregation && (!integral || co.aggregation == SNorm::maximum);
-      if (merge) {
-        std::int32_t& slot = s.slots[cc.term];
-        std::int32_t found = -1;
-        if (slot >= 0) {
-          if (!integral || acts[slot].implication == implication) {
-            found = slot;
-          } else {
-            // Rare: the term fired from blocks with different implications.
-            for (std::uint32_t k = 0; k < n; ++k) {
-              if (acts[k].term == cc.term && acts[k].implication == implication) {
-                found = static_cast<std::int32_t>(k);
-              }
-            }
-          }
-        }
-        if (found >= 0) {
-          acts[found].degree = detail::snorm(co.aggregation, acts[found].degree, d);
-          continue;
-        }
-        if (slot < 0) slot = static_cast<std::int32_t>(n);
+  // Blocks in order, as fuzzylite: a rule that reads an output sees what the
+  // rules before it activated. `general` triggers each rule as soon as its
+  // strength is known; the other methods choose among the block's rules first.
+  for (const CompiledBlock& b : im.blocks) {
+    if (b.activation.kind == Activation::Kind::general) {
+      for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+        const double w = strength(im, r, any_nan, s);
+        s.strengths[r] = w;
+        s.activations[r] = w > 0.0 ? w : 0.0;
+        if (w > 0.0) trigger(im, r, w, s);
       }
-      acts[n++] = Activated{d, cc.term, implication};
+      continue;
+    }
+    for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+      s.strengths[r] = strength(im, r, any_nan, s);
+    }
+    activate(b, s.strengths, s.activations);
+    for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+      if (s.activations[r] > 0.0) trigger(im, r, s.activations[r], s);
     }
   }
 
@@ -466,10 +557,17 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
     double y = k_nan;
     if (co.enabled) {
       const std::span<const Activated> acts(s.activated + co.act_offset, s.counts[o]);
-      y = acts.empty() ? k_nan : defuzzify(im, o, acts, s.values, s);
-      if (std::isnan(y)) y = co.default_value;
+      if (acts.empty()) {
+        // fuzzylite's lock-previous: nothing fired, keep the last value.
+        const bool keep = co.lock_previous && previous != nullptr && !std::isnan(previous[o]);
+        y = keep ? previous[o] : co.default_value;
+      } else {
+        y = defuzzify(im, o, acts, s.values, s);
+        if (std::isnan(y)) y = co.default_value;
+      }
       if (co.lock_range && !std::isnan(y)) y = std::clamp(y, co.min, co.max);
     }
+    s.values[n_in + o] = y;
     outputs[o] = y;
   }
 }
@@ -523,6 +621,24 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs)
   } else {
     detail::Scratch s = im.carve(thread_scratch(im.scratch_bytes));
     detail::run(im, inputs.data(), outputs.data(), s);
+  }
+}
+
+void Engine::evaluate(std::span<const double> inputs, std::span<const double> previous,
+                      std::span<double> outputs) const noexcept {
+  const Impl& im = *impl_;
+  if (inputs.size() != im.inputs.size() || outputs.size() != im.outputs.size() ||
+      previous.size() != im.outputs.size()) {
+    std::fill(outputs.begin(), outputs.end(), std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  if (im.scratch_bytes <= k_stack_scratch) {
+    alignas(64) std::byte buffer[k_stack_scratch];
+    detail::Scratch s = im.carve(buffer);
+    detail::run(im, inputs.data(), outputs.data(), s, previous.data());
+  } else {
+    detail::Scratch s = im.carve(thread_scratch(im.scratch_bytes));
+    detail::run(im, inputs.data(), outputs.data(), s, previous.data());
   }
 }
 

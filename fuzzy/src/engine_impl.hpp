@@ -23,11 +23,14 @@ struct Vertex {
 
 /// One instruction of a rule antecedent compiled to postfix form.
 struct RuleOp {
-  enum Code : std::uint8_t { proposition, conjunction, disjunction };
+  enum Code : std::uint8_t { proposition, output_proposition, conjunction, disjunction };
   Code code = proposition;
   std::uint8_t hedge_count = 0;
-  /// Global index of the input term (into Impl::input_terms), or k_any.
+  /// proposition: global index of the input term (into Impl::input_terms), or
+  /// k_any. output_proposition: global index into Impl::output_terms, or k_any.
   std::uint32_t membership = 0;
+  /// output_proposition: the output whose activations are read.
+  std::uint32_t output = 0;
   /// Offset of the hedges in Impl::hedges (applied from the last to the first).
   std::uint32_t hedge_offset = 0;
 };
@@ -68,6 +71,7 @@ struct CompiledOutput {
   double min = 0.0, max = 1.0;
   bool enabled = true;
   bool lock_range = false;
+  bool lock_previous = false;
   bool has_aggregation = true;
   SNorm aggregation = SNorm::maximum;
   Defuzzifier defuzzifier = Defuzzifier::centroid;
@@ -89,7 +93,7 @@ struct Activated {
 
 /// Scratch memory of one evaluation, carved from a caller-provided buffer.
 struct Scratch {
-  double* values = nullptr;       ///< clamped inputs
+  double* values = nullptr;       ///< clamped inputs, then the outputs computed so far
   double* memberships = nullptr;  ///< [input term]
   double* strengths = nullptr;    ///< [rule]
   double* activations = nullptr;  ///< [rule], 0 when not activated
@@ -109,6 +113,8 @@ namespace fuzzy {
 struct Engine::Impl {
   EngineSpec spec;
   std::string type;
+  /// spec.compatibility == Compatibility::fuzzylite.
+  bool fuzzylite = false;
 
   std::vector<double> pool;  ///< term parameters that do not fit in CompiledTerm
   std::vector<detail::CompiledInput> inputs;
@@ -141,7 +147,10 @@ namespace detail {
 
 /// Evaluates `inputs` into `outputs` using scratch `s`; the activations of
 /// each output stay in `s` for explain().
-void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s) noexcept;
+/// `previous` (may be null) holds the outputs of the caller's previous
+/// evaluation, for `lock_previous` outputs.
+void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s,
+         const double* previous = nullptr) noexcept;
 
 /// The aggregated membership of output `o` at x, given its activations.
 double aggregated_membership(const Engine::Impl& im, std::size_t o, std::span<const Activated> acts,

@@ -212,8 +212,33 @@ class Validator {
       if (!(term.height > 0.0 && term.height <= 1.0)) {
         fail(pointer + "/height", "height must be in (0, 1], got " + format_number(term.height));
       }
+      if (term.shape == Shape::function) {
+        check_function(pointer + "/expression", term.expression, is_input);
+      } else if (!term.expression.empty()) {
+        fail(pointer + "/expression", "only 'function' terms have an expression, this one is " +
+                                          quote(to_string(term.shape)));
+      }
     }
     return index;
+  }
+
+  // A function term of an input reads the inputs; one of output k reads the
+  // inputs and the outputs before k (computed earlier in the same evaluation).
+  void check_function(const std::string& pointer, const std::string& expression, bool is_input) {
+    std::vector<std::string> names;
+    for (const InputVariable& v : spec_.inputs) names.push_back(v.name);
+    if (!is_input) {
+      for (std::size_t o = 0; o < output_terms_.size(); ++o) names.push_back(spec_.outputs[o].name);
+    }
+    if (const auto problem = check_expression(expression, names)) {
+      std::string message = *problem;
+      if (!is_input && message.find("unknown variable") != std::string::npos) {
+        message += "; an output term reads only the outputs declared before its own";
+      } else if (is_input && message.find("unknown variable") != std::string::npos) {
+        message += "; an input term reads only x and the inputs";
+      }
+      fail(pointer, message);
+    }
   }
 
   void check_input(std::size_t i) {
@@ -366,13 +391,21 @@ class Validator {
                 " (terms: " + name_list(terms, name_of) + ")" + suggestion(term, terms, name_of));
   }
 
+  // An antecedent names an input, or an output (its activation degree so far,
+  // as fuzzylite reads an output variable in an antecedent).
   ResolvedProposition resolve_proposition(const Proposition& p) const {
     ResolvedProposition out;
-    out.variable = find_variable(p.variable, true, format_pos(p.variable_pos) + ": ",
-                                 "antecedents name input variables");
+    const auto it = variables_.find(p.variable);
+    if (it != variables_.end() && !it->second.is_input) {
+      out.output = true;
+      out.variable = it->second.index;
+    } else {
+      out.variable = find_variable(p.variable, true, format_pos(p.variable_pos) + ": ",
+                                   "antecedents name input variables");
+    }
     out.hedges = p.hedges;
     if (p.hedges.empty() || p.hedges.back() != Hedge::any) {
-      out.term = find_term(out.variable, true, p.term, format_pos(p.term_pos) + ": ");
+      out.term = find_term(out.variable, !out.output, p.term, format_pos(p.term_pos) + ": ");
     }
     return out;
   }
@@ -570,6 +603,16 @@ std::set<std::string> block_targets(const RuleBlock& block) {
 }  // namespace
 
 void validate(const EngineSpec& spec) { (void)Validator(spec).run(); }
+
+std::string_view to_string(Compatibility c) noexcept {
+  return c == Compatibility::fuzzylite ? "fuzzylite" : "exact";
+}
+
+std::optional<Compatibility> compatibility_from_string(std::string_view name) noexcept {
+  if (name == "exact") return Compatibility::exact;
+  if (name == "fuzzylite") return Compatibility::fuzzylite;
+  return std::nullopt;
+}
 
 std::string infer_type(const EngineSpec& spec) {
   std::vector<std::set<std::string>> targets;

@@ -38,6 +38,7 @@
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
 
+#include "file_io.hpp"
 #include "suggest.hpp"
 
 namespace fuzzy::detail {
@@ -54,14 +55,15 @@ constexpr std::size_t k_line_width = 100;
 /// Doubles with a magnitude below this are exact integers and written as such.
 constexpr double k_exact_integer_limit = 9007199254740992.0;  // 2^53
 
-constexpr std::array<std::string_view, 6> k_root_keys = {"$schema", "name",    "description",
-                                                         "inputs",  "outputs", "rule_blocks"};
+constexpr std::array<std::string_view, 7> k_root_keys = {
+    "$schema", "name", "description", "compatibility", "inputs", "outputs", "rule_blocks"};
 constexpr std::array<std::string_view, 6> k_input_keys = {"name",  "description", "enabled",
                                                           "range", "lock_range",  "terms"};
 constexpr std::array<std::string_view, 12> k_output_keys = {
     "name",        "description", "enabled",       "range",   "lock_range",    "defuzzifier",
     "aggregation", "resolution",  "weighted_type", "default", "lock_previous", "terms"};
-constexpr std::array<std::string_view, 4> k_term_keys = {"name", "shape", "params", "height"};
+constexpr std::array<std::string_view, 5> k_term_keys = {"name", "shape", "params", "height",
+                                                         "expression"};
 constexpr std::array<std::string_view, 9> k_block_keys = {
     "name", "description", "enabled", "and", "or", "implication", "activation", "rules", "tables"};
 constexpr std::array<std::string_view, 6> k_table_keys = {"rows",         "columns", "output",
@@ -525,7 +527,16 @@ std::vector<Term> read_terms(const Json& value, const std::string& pointer) {
     term.name = read_string(o.need("name"), o.at("name"));
     term.shape =
         read_name<Shape>(o.need("shape"), o.at("shape"), "shape", all_shapes(), shape_from_string);
-    term.params = read_numbers(o.need("params"), o.at("params"));
+    // A function term is its expression; its params, when written, must be [].
+    if (term.shape == Shape::function) {
+      term.expression = read_string(o.need("expression"), o.at("expression"));
+      if (const Json* p = o.find("params")) term.params = read_numbers(*p, o.at("params"));
+    } else {
+      term.params = read_numbers(o.need("params"), o.at("params"));
+      if (const Json* e = o.find("expression")) {
+        term.expression = read_string(*e, o.at("expression"));
+      }
+    }
     if (const Json* h = o.find("height")) term.height = read_number(*h, o.at("height"));
     terms.push_back(std::move(term));
   });
@@ -712,6 +723,11 @@ EngineSpec read_spec(const Json& document) {
   spec.name = read_string(o.need("name"), o.at("name"));
   if (const Json* d = o.find("description"))
     spec.description = read_string(*d, o.at("description"));
+  if (const Json* c = o.find("compatibility")) {
+    spec.compatibility = read_name<Compatibility>(
+        *c, o.at("compatibility"), "compatibility",
+        std::array{Compatibility::exact, Compatibility::fuzzylite}, compatibility_from_string);
+  }
   for_each_element(o.need("inputs"), o.at("inputs"), "input variables",
                    [&](const Json& item, const std::string& at) {
                      spec.inputs.push_back(read_input(item, at));
@@ -759,7 +775,11 @@ Json write_terms(const std::vector<Term>& terms, const std::string& pointer) {
     Json t = Json::object();
     t["name"] = term.name;
     t["shape"] = std::string(to_string(term.shape));
-    t["params"] = numbers(term.params, child(at, "params"));
+    if (term.shape == Shape::function) {
+      t["expression"] = term.expression;
+    } else {
+      t["params"] = numbers(term.params, child(at, "params"));
+    }
     t["height"] = number(term.height, child(at, "height"));
     out.push_back(std::move(t));
   }
@@ -837,6 +857,7 @@ Json write_spec(const EngineSpec& spec) {
   root["$schema"] = std::string(k_schema_file);
   root["name"] = spec.name;
   root["description"] = spec.description;
+  root["compatibility"] = std::string(to_string(spec.compatibility));
 
   Json inputs = Json::array();
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
@@ -959,6 +980,8 @@ void write_pretty(std::string& out, const Json& value, std::size_t indent, std::
 
 std::string system_message() { return std::generic_category().message(errno); }
 
+}  // namespace
+
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
@@ -971,6 +994,7 @@ std::string read_file(const std::filesystem::path& path) {
   return text;
 }
 
+namespace {
 std::string random_suffix() {
   std::random_device device;
   std::uniform_int_distribution<std::uint64_t> digits;
@@ -980,6 +1004,42 @@ std::string random_suffix() {
 }
 
 }  // namespace
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path temporary;
+  std::FILE* file = nullptr;
+  for (int attempt = 0; attempt < 8 && file == nullptr; ++attempt) {
+    temporary = path;
+    temporary += ".tmp-" + random_suffix();
+    file = std::fopen(temporary.c_str(), "wbx");  // x: never an existing file
+    if (file == nullptr && errno != EEXIST) break;
+  }
+  if (file == nullptr) {
+    throw Error(path.string() + ": cannot create '" + temporary.string() +
+                "': " + system_message());
+  }
+  bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  ok = std::fflush(file) == 0 && ok;
+#if defined(__unix__) || defined(__APPLE__)
+  ok = ok && ::fsync(::fileno(file)) == 0;
+#endif
+  const std::string write_error = ok ? std::string() : system_message();
+  ok = std::fclose(file) == 0 && ok;
+  std::error_code ec;
+  if (!ok) {
+    std::filesystem::remove(temporary, ec);
+    throw Error(path.string() +
+                ": cannot write: " + (write_error.empty() ? system_message() : write_error));
+  }
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw Error(path.string() + ": cannot replace with '" + temporary.string() +
+                "': " + ec.message());
+  }
+}
+
 }  // namespace fuzzy::detail
 
 namespace fuzzy {
@@ -1019,38 +1079,7 @@ std::string to_json(const EngineSpec& spec) {
 
 void save_json(const EngineSpec& spec, const std::filesystem::path& path) {
   const std::string text = to_json(spec);  // fails before touching the disk
-  std::filesystem::path temporary;
-  std::FILE* file = nullptr;
-  for (int attempt = 0; attempt < 8 && file == nullptr; ++attempt) {
-    temporary = path;
-    temporary += ".tmp-" + detail::random_suffix();
-    file = std::fopen(temporary.c_str(), "wbx");  // x: never an existing file
-    if (file == nullptr && errno != EEXIST) break;
-  }
-  if (file == nullptr) {
-    throw Error(path.string() + ": cannot create '" + temporary.string() +
-                "': " + detail::system_message());
-  }
-  bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  ok = std::fflush(file) == 0 && ok;
-#if defined(__unix__) || defined(__APPLE__)
-  ok = ok && ::fsync(::fileno(file)) == 0;
-#endif
-  const std::string write_error = ok ? std::string() : detail::system_message();
-  ok = std::fclose(file) == 0 && ok;
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(path.string() + ": cannot write: " +
-                (write_error.empty() ? detail::system_message() : write_error));
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw Error(path.string() + ": cannot replace with '" + temporary.string() +
-                "': " + ec.message());
-  }
+  detail::write_file_atomically(path, text);
 }
 
 }  // namespace fuzzy

@@ -15,9 +15,11 @@
 
 namespace fuzzy::detail {
 
-/// `input is [hedges] term`, by index.
+/// `variable is [hedges] term`, by index: an input, or an output whose
+/// activation degree of the term so far is read (fuzzylite's chained engines).
 struct ResolvedProposition {
-  std::size_t variable = 0;         ///< index into spec.inputs
+  bool output = false;              ///< the variable is an output
+  std::size_t variable = 0;         ///< index into spec.inputs (spec.outputs when `output`)
   std::vector<Hedge> hedges;        ///< in the order written (applied right to left); `any` last
   std::optional<std::size_t> term;  ///< index into the input's terms; nullopt for `any`
 };

@@ -13,6 +13,7 @@
 #include <fuzzy/error.hpp>
 
 #include "compiled_term.hpp"
+#include "function.hpp"
 
 namespace fuzzy {
 namespace {
@@ -26,7 +27,7 @@ struct ShapeInfo {
   std::string_view params;
 };
 
-constexpr std::array<ShapeInfo, 20> k_shapes{{
+constexpr std::array<ShapeInfo, 21> k_shapes{{
     {Shape::triangle, "triangle", 3, "a b c"},
     {Shape::trapezoid, "trapezoid", 4, "a b c d"},
     {Shape::rectangle, "rectangle", 2, "start end"},
@@ -47,10 +48,11 @@ constexpr std::array<ShapeInfo, 20> k_shapes{{
     {Shape::discrete, "discrete", 0, "x1 y1 x2 y2 ..."},
     {Shape::constant, "constant", 1, "value"},
     {Shape::linear, "linear", 0, "one coefficient per input, then the constant"},
+    {Shape::function, "function", 0, "none: the formula is the term's expression"},
 }};
 
-constexpr std::array<Shape, 20> k_all_shapes = [] {
-  std::array<Shape, 20> out{};
+constexpr std::array<Shape, 21> k_all_shapes = [] {
+  std::array<Shape, 21> out{};
   for (std::size_t i = 0; i < k_shapes.size(); ++i) out[i] = k_shapes[i].shape;
   return out;
 }();
@@ -154,7 +156,7 @@ bool is_monotonic(Shape shape) noexcept {
 }
 
 bool is_takagi_sugeno(Shape shape) noexcept {
-  return shape == Shape::constant || shape == Shape::linear;
+  return shape == Shape::constant || shape == Shape::linear || shape == Shape::function;
 }
 
 std::optional<std::string> check_params(Shape shape, std::span<const double> p,
@@ -172,6 +174,11 @@ std::optional<std::string> check_params(Shape shape, std::span<const double> p,
   } else if (shape == Shape::linear) {
     const std::size_t needed = input_count + 1;
     if (p.size() != needed) return count_message(name, needed, info->params, p.size());
+  } else if (shape == Shape::function) {
+    if (!p.empty()) {
+      return std::string(name) + " takes no parameters (its formula is the term's expression), " +
+             "got " + format_list(p);
+    }
   } else if (p.size() != info->count) {
     return count_message(name, info->count, info->params, p.size());
   }
@@ -246,7 +253,19 @@ std::optional<std::string> check_params(Shape shape, std::span<const double> p,
     case Shape::sigmoid_product:
     case Shape::constant:
     case Shape::linear:
+    case Shape::function:
       break;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_expression(std::string_view expression,
+                                            std::span<const std::string> variables) {
+  std::vector<double> pool;
+  try {
+    detail::compile_function(expression, variables, pool);
+  } catch (const Error& e) {
+    return std::string(e.what());
   }
   return std::nullopt;
 }
@@ -265,7 +284,34 @@ double membership(const Term& term, double x, std::span<const double> inputs) {
 
 namespace detail {
 
+CompiledTerm compile_term(const Term& term, std::vector<double>& pool,
+                          std::span<const std::string> variables) {
+  if (term.shape != Shape::function) return compile_term(term, pool);
+  if (auto message = check_params(term.shape, term.params, 0)) {
+    throw Error("term '" + term.name + "': " + *message);
+  }
+  CompiledTerm c;
+  c.shape = term.shape;
+  c.height = term.height;
+  const std::size_t start = pool.size();
+  try {
+    c.count = compile_function(term.expression, variables, pool);
+  } catch (const Error& e) {
+    throw Error("term '" + term.name + "': expression: " + e.what());
+  }
+  if (start > std::numeric_limits<std::uint32_t>::max() - c.count) {
+    throw Error("term '" + term.name + "': too many parameters in the engine");
+  }
+  c.offset = static_cast<std::uint32_t>(start);
+  return c;
+}
+
+}  // namespace detail
+
+namespace detail {
+
 CompiledTerm compile_term(const Term& term, std::vector<double>& pool) {
+  if (term.shape == Shape::function) return compile_term(term, pool, {});
   const std::size_t input_count =
       term.shape == Shape::linear && !term.params.empty() ? term.params.size() - 1 : 0;
   if (auto message = check_params(term.shape, term.params, input_count)) {
@@ -341,6 +387,40 @@ double tsukamoto(const CompiledTerm& t, double w, double min, double max,
       return k_nan;  // not invertible
   }
   return clamp_to(z, min, max);
+}
+
+double tsukamoto_fuzzylite(const CompiledTerm& t, double w, double min, double max) noexcept {
+  const auto& p = t.p;
+  const auto mu = [&](double x) { return membership(t, x, nullptr, nullptr); };
+  switch (t.shape) {
+    case Shape::ramp:
+      return p[0] + w * (p[1] - p[0]);
+    case Shape::sigmoid: {
+      const double inflection = p[0], slope = p[1];
+      const bool rising = slope >= 0.0;
+      if (std::abs(w - 1.0) < 1e-6 || w == 1.0) return rising ? max : min;
+      if (std::abs(w) < 1e-6) return rising ? min : max;
+      return inflection + std::log(1.0 / w - 1.0) / -slope;
+    }
+    case Shape::s_shape: {
+      const double d = p[1] - p[0];
+      const double a = p[0] + std::sqrt(0.5 * w * d * d);
+      const double b = p[1] + std::sqrt(-0.5 * (w - 1.0) * d * d);
+      return std::abs(w - mu(a)) < std::abs(w - mu(b)) ? a : b;
+    }
+    case Shape::z_shape: {
+      const double d = p[1] - p[0];
+      const double a = p[0] + std::sqrt(-0.5 * (w - 1.0) * d * d);
+      const double b = p[1] + std::sqrt(0.5 * w * d * d);
+      return std::abs(w - mu(a)) < std::abs(w - mu(b)) ? a : b;
+    }
+    case Shape::concave: {
+      const double i = p[0], e = p[1];
+      return (i - e) / mu(w) + 2.0 * e - i;
+    }
+    default:
+      return tsukamoto(t, w, min, max, nullptr);
+  }
 }
 
 namespace {

@@ -1,5 +1,6 @@
-// The `fuzzy` command-line tool: checks, evaluates and explains JSON rulebases and plots
-// their control surfaces.
+// The `fuzzy` command-line tool: checks, evaluates and explains rulebases (JSON, and
+// fuzzylite's FLL, MATLAB's FIS and IEC FCL), converts between those formats and plots
+// control surfaces.
 //
 // Exit status: 0 on success, 1 when a rulebase or an input value is wrong (the located
 // message goes to stderr), 2 on a usage error (unknown command or option, missing
@@ -15,6 +16,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -41,13 +43,16 @@ constexpr int k_exit_usage = 2;
 constexpr std::string_view k_usage =
     "usage: fuzzy <command> [options] [arguments]\n"
     "\n"
-    "Checks, evaluates and explains fuzzy rulebases (JSON, see rulebase.schema.json).\n"
+    "Checks, evaluates, explains and converts fuzzy rulebases: fuzzynav JSON (see\n"
+    "rulebase.schema.json), fuzzylite FLL, MATLAB FIS and IEC 61131-7 FCL, told apart by\n"
+    "the file extension (.json .fll .fis .fcl) or by --from FORMAT.\n"
     "\n"
     "commands:\n"
     "  check FILE                    validate a rulebase and print a summary\n"
     "  eval FILE name=value ...      evaluate one sample, print output=value lines\n"
     "  eval FILE --csv               evaluate CSV rows from stdin, CSV on stdout\n"
     "  explain FILE name=value ...   print memberships, rule strengths and outputs\n"
+    "  convert IN OUT                convert a rulebase between JSON, FLL, FIS and FCL\n"
     "  surface FILE --x IN --y IN --output OUT (--svg PATH | --csv)\n"
     "                                evaluate an output over a grid of two inputs\n"
     "  help [COMMAND]                print this help or a command's help\n"
@@ -55,17 +60,39 @@ constexpr std::string_view k_usage =
     "options:\n"
     "  -h, --help                    print help (also after a command)\n"
     "  --version                     print the version\n"
+    "  --from FORMAT                 read FILE as json, fll, fis or fcl (any command)\n"
+    "  --exact                       a foreign file (FLL/FIS/FCL) gets fuzzynav's exact\n"
+    "                                defuzzifiers and conventions instead of fuzzylite's\n"
     "\n"
     "exit status: 0 success, 1 invalid rulebase or input, 2 usage error\n";
+
+constexpr std::string_view k_convert_usage =
+    "usage: fuzzy convert IN OUT [--from FORMAT] [--to FORMAT] [--exact]\n"
+    "\n"
+    "Reads the rulebase IN and writes it to OUT. Formats: json (fuzzynav), fll\n"
+    "(fuzzylite), fis (MATLAB), fcl (IEC 61131-7), taken from the extensions unless\n"
+    "--from/--to name them. IN is validated first; OUT is written through a temporary\n"
+    "file renamed over it, so an error leaves nothing half-written. What a format\n"
+    "cannot express is an error naming it (docs/interop.md).\n"
+    "\n"
+    "A foreign file imports with fuzzylite's conventions (its resolution, its firing\n"
+    "threshold), so that the engine reproduces fuzzylite; --exact drops them.\n"
+    "\n"
+    "options:\n"
+    "  --from FORMAT  format of IN (json, fll, fis, fcl)\n"
+    "  --to FORMAT    format of OUT\n"
+    "  --exact        exact defuzzifiers and fuzzynav's conventions\n"
+    "  -h, --help     print this help\n";
 
 constexpr std::string_view k_check_usage =
     "usage: fuzzy check FILE\n"
     "\n"
-    "Loads FILE, validates it (ranges, parameters, names, rules, tables) and compiles it.\n"
+    "Loads FILE (JSON, FLL, FIS or FCL; --from FORMAT overrides the extension), validates\n"
+    "it (ranges, parameters, names, rules, tables) and compiles it.\n"
     "Prints its name, engine type, inputs and outputs (range and terms), the outputs'\n"
     "defuzzifier and aggregation, and the rule count of every rule block.\n"
-    "On an invalid file prints the located message (JSON pointer, rule line:column) on\n"
-    "stderr and exits with status 1.\n";
+    "On an invalid file prints the located message (JSON pointer, or file:line for FLL,\n"
+    "FIS and FCL; rule line:column) on stderr and exits with status 1.\n";
 
 constexpr std::string_view k_eval_usage =
     "usage: fuzzy eval FILE name=value ...\n"
@@ -81,6 +108,8 @@ constexpr std::string_view k_eval_usage =
     "writes CSV to stdout: the inputs in the rulebase's order, then the outputs, 17\n"
     "significant digits. All rows are checked before anything is printed; a bad row is\n"
     "reported as stdin:LINE: ...\n"
+    "An output with lock-previous (fuzzylite's) keeps its value from the row before when\n"
+    "no rule fires for it: such rulebases are evaluated row after row, on one thread.\n"
     "\n"
     "options:\n"
     "  --csv          batch mode (stdin to stdout)\n"
@@ -310,12 +339,31 @@ std::vector<std::string> split_csv(std::string_view line) {
 
 // ---------------------------------------------------------------- loading
 
-/// Loads, validates and compiles a rulebase; errors name the file.
-fuzzy::Engine load_engine(const std::string& path) {
+/// How a rulebase file is read: its format (nothing: from the extension) and the import
+/// options of foreign formats.
+struct Source {
+  std::optional<fuzzy::Format> format;
+  fuzzy::ImportOptions options;
+};
+
+/// Loads and validates a rulebase in any format; errors name the file.
+fuzzy::EngineSpec load_spec(const std::string& path, const Source& source) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw fuzzy::Error(path + ": no such file");
   try {
-    return fuzzy::Engine(fuzzy::load_json(path));
+    return fuzzy::load(path, source.format, source.options);
+  } catch (const fuzzy::Error& e) {
+    const std::string_view what = e.what();
+    if (what.substr(0, path.size()) == path) throw;
+    throw fuzzy::Error(path + ": " + std::string(what));
+  }
+}
+
+/// Loads, validates and compiles a rulebase; errors name the file.
+fuzzy::Engine load_engine(const std::string& path, const Source& source) {
+  const fuzzy::EngineSpec spec = load_spec(path, source);
+  try {
+    return fuzzy::Engine(spec);
   } catch (const fuzzy::Error& e) {
     const std::string_view what = e.what();
     if (what.substr(0, path.size()) == path) throw;
@@ -331,10 +379,50 @@ struct Arguments {
   bool help = false;
   bool csv = false;
   std::optional<unsigned> threads;
+  Source source;                    ///< --from, --exact
+  std::optional<fuzzy::Format> to;  ///< --to (convert)
 };
 
+/// The format named by the value of option `option`.
+fuzzy::Format parse_format(const std::string& option, const std::string& value,
+                           std::string_view usage) {
+  if (const auto f = fuzzy::format_from_string(value)) return *f;
+  throw UsageError(
+      "option " + option + " needs a format (json, fll, fis or fcl), got '" + value + "'", usage);
+}
+
+/// Handles --from, --to (when `with_to`) and --exact at args[i]; true when it was one.
+bool parse_format_option(const std::vector<std::string>& args, std::size_t& i, Source& source,
+                         std::optional<fuzzy::Format>* to, std::string_view usage) {
+  const std::string& a = args[i];
+  if (a == "--exact") {
+    source.options.exact = true;
+    return true;
+  }
+  for (const std::string name : {"--from", "--to"}) {
+    if (name == "--to" && to == nullptr) continue;
+    std::string value;
+    if (a == name) {
+      if (i + 1 >= args.size()) throw UsageError("option " + name + " needs a value", usage);
+      value = args[++i];
+    } else if (a.rfind(name + "=", 0) == 0) {
+      value = a.substr(name.size() + 1);
+    } else {
+      continue;
+    }
+    const fuzzy::Format f = parse_format(name, value, usage);
+    if (name == "--from") {
+      source.format = f;
+    } else {
+      *to = f;
+    }
+    return true;
+  }
+  return false;
+}
+
 Arguments parse_arguments(const std::vector<std::string>& args, std::string_view usage,
-                          bool eval_options) {
+                          bool eval_options, bool convert_options = false) {
   Arguments out;
   bool options_done = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -345,6 +433,9 @@ Arguments parse_arguments(const std::vector<std::string>& args, std::string_view
       options_done = true;
     } else if (a == "-h" || a == "--help") {
       out.help = true;
+    } else if (parse_format_option(args, i, out.source, convert_options ? &out.to : nullptr,
+                                   usage)) {
+      // --from, --to, --exact
     } else if (eval_options && a == "--csv") {
       out.csv = true;
     } else if (eval_options && (a == "--threads" || a.rfind("--threads=", 0) == 0)) {
@@ -424,7 +515,7 @@ int run_check(const std::vector<std::string>& args) {
                      k_check_usage);
   }
   const std::string& path = a.positional[0];
-  const fuzzy::Engine engine = load_engine(path);
+  const fuzzy::Engine engine = load_engine(path, a.source);
   const fuzzy::EngineSpec& spec = engine.spec();
 
   std::string out;
@@ -432,6 +523,10 @@ int run_check(const std::vector<std::string>& args) {
   out += "name: " + spec.name + "\n";
   if (!spec.description.empty()) out += "description: " + spec.description + "\n";
   out += "type: " + engine.type() + "\n";
+  if (spec.compatibility != fuzzy::Compatibility::exact) {
+    out += "compatibility: " + std::string(fuzzy::to_string(spec.compatibility)) +
+           " (reproduces fuzzylite 6; --exact for fuzzynav's conventions)\n";
+  }
 
   out += "\ninputs (" + std::to_string(spec.inputs.size()) + "):\n";
   Table inputs({"name", "range", "lock", "terms"});
@@ -558,7 +653,22 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
     }
   }
   Eigen::MatrixXd outputs(n_rows, static_cast<Eigen::Index>(n_out));
-  if (rows > 0) engine.evaluate_batch(inputs, outputs, threads);
+  const auto& spec_outputs = engine.spec().outputs;
+  const bool stateful = std::any_of(spec_outputs.begin(), spec_outputs.end(),
+                                    [](const fuzzy::OutputVariable& v) { return v.lock_previous; });
+  if (stateful) {
+    // fuzzylite's lock-previous: rows in order, each one's outputs the next one's previous.
+    std::vector<double> sample(n_in), state(n_out, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t r = 0; r < rows; ++r) {
+      std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(r * n_in), n_in, sample.begin());
+      engine.evaluate(sample, state, state);
+      for (std::size_t o = 0; o < n_out; ++o) {
+        outputs(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(o)) = state[o];
+      }
+    }
+  } else if (rows > 0) {
+    engine.evaluate_batch(inputs, outputs, threads);
+  }
 
   std::string out;
   std::vector<std::string> names = input_names(engine);
@@ -590,7 +700,7 @@ int run_eval(const std::vector<std::string>& args) {
   if (a.csv && a.positional.size() > 1) {
     throw UsageError("--csv reads the inputs from stdin: no name=value arguments", k_eval_usage);
   }
-  const fuzzy::Engine engine = load_engine(a.positional[0]);
+  const fuzzy::Engine engine = load_engine(a.positional[0], a.source);
   if (a.csv) return eval_csv(engine, std::cin, a.threads.value_or(1));
 
   const std::vector<std::string> assignments(a.positional.begin() + 1, a.positional.end());
@@ -612,7 +722,7 @@ int run_explain(const std::vector<std::string>& args) {
     return k_exit_ok;
   }
   if (a.positional.empty()) throw UsageError("explain needs a FILE", k_explain_usage);
-  const fuzzy::Engine engine = load_engine(a.positional[0]);
+  const fuzzy::Engine engine = load_engine(a.positional[0], a.source);
   const fuzzy::EngineSpec& spec = engine.spec();
   const std::vector<std::string> assignments(a.positional.begin() + 1, a.positional.end());
   const std::vector<double> given = parse_assignments(engine, assignments);
@@ -681,6 +791,7 @@ struct SurfaceArguments {
   bool help = false;
   bool csv = false;
   std::optional<std::string> x, y, output, svg, steps;
+  Source source;  ///< --from, --exact
 };
 
 SurfaceArguments parse_surface_arguments(const std::vector<std::string>& args) {
@@ -711,6 +822,7 @@ SurfaceArguments parse_surface_arguments(const std::vector<std::string>& args) {
       out.csv = true;
       continue;
     }
+    if (parse_format_option(args, i, out.source, nullptr, k_surface_usage)) continue;
     bool matched = false;
     for (const auto& [name, target] : valued) {
       const std::string prefix = std::string(name) + "=";
@@ -1018,7 +1130,7 @@ int run_surface(const std::vector<std::string>& args) {
   if (a.svg && a.svg->empty()) throw UsageError("option --svg needs a PATH", k_surface_usage);
   const std::size_t steps = parse_steps(a.steps);
 
-  const fuzzy::Engine engine = load_engine(a.positional[0]);
+  const fuzzy::Engine engine = load_engine(a.positional[0], a.source);
   const fuzzy::EngineSpec& spec = engine.spec();
   const std::size_t xi = surface_input(engine, *a.x, "--x");
   const std::size_t yi = surface_input(engine, *a.y, "--y");
@@ -1115,7 +1227,37 @@ int run_surface(const std::vector<std::string>& args) {
   return k_exit_ok;
 }
 
+int run_convert(const std::vector<std::string>& args) {
+  const Arguments a = parse_arguments(args, k_convert_usage, false, true);
+  if (a.help) {
+    write_stdout(std::string(k_convert_usage));
+    return k_exit_ok;
+  }
+  if (a.positional.size() != 2) {
+    throw UsageError(
+        a.positional.size() < 2 ? "convert needs IN and OUT" : "convert takes IN and OUT",
+        k_convert_usage);
+  }
+  const std::string& in = a.positional[0];
+  const std::string& out = a.positional[1];
+  if (!a.to && !fuzzy::format_from_path(out)) {
+    throw UsageError("cannot tell the format of '" + out +
+                         "' from its extension (.json, .fll, .fis, .fcl): give --to FORMAT",
+                     k_convert_usage);
+  }
+  if (!a.source.format && !fuzzy::format_from_path(in)) {
+    throw UsageError("cannot tell the format of '" + in +
+                         "' from its extension (.json, .fll, .fis, .fcl): give --from FORMAT",
+                     k_convert_usage);
+  }
+  const fuzzy::EngineSpec spec = load_spec(in, a.source);
+  (void)fuzzy::Engine(spec);  // compiles: a file that loads but cannot run is not written
+  fuzzy::save(spec, out, a.to);
+  return k_exit_ok;
+}
+
 std::string_view usage_of(std::string_view command) {
+  if (command == "convert") return k_convert_usage;
   if (command == "surface") return k_surface_usage;
   if (command == "check") return k_check_usage;
   if (command == "eval") return k_eval_usage;
@@ -1151,6 +1293,7 @@ int run(const std::vector<std::string>& args) {
   if (command == "eval") return run_eval(rest);
   if (command == "explain") return run_explain(rest);
   if (command == "surface") return run_surface(rest);
+  if (command == "convert") return run_convert(rest);
   if (!command.empty() && command[0] == '-') {
     throw UsageError("unknown option '" + command + "'", k_usage);
   }

@@ -397,3 +397,69 @@ rows=$("$1" surface "$2" --x service --y food --output tip --csv | wc -l) || exi
 test "$rows" -eq 1682 || { echo "$rows lines, expected 1 + 41 * 41"; exit 1; }
 ]=] sh "$<TARGET_FILE:fuzzy_cli>" "${rules}/tipper.json")
 set_tests_properties(cli.surface_csv_default_steps PROPERTIES LABELS cli)
+
+# ---------------------------------------------------------------- formats and convert
+# ramp.fll is y = x (hand-checked: weights 1 - x/10 and x/10 on the constants 0 and 10).
+fuzzynav_cli_test(help_convert ARGS convert --help
+                  STDOUT_REGEX "^usage: fuzzy convert IN OUT" "--from FORMAT" "--to FORMAT")
+fuzzynav_cli_test(check_fll ARGS check "${data}/ramp.fll"
+                  STDOUT_REGEX "name: ramp\n" "type: Takagi-Sugeno\n" "compatibility: fuzzylite"
+                               "OK: 1 input, 1 output, 2 rules\n")
+fuzzynav_cli_test(eval_fll ARGS eval "${data}/ramp.fll" x=2.5 STDOUT_LINES "y=2.5")
+fuzzynav_cli_test(eval_from ARGS eval "${data}/ramp_fll.txt" --from fll x=7.25
+                  STDOUT_LINES "y=7.25")
+fuzzynav_cli_test(eval_exact_fll ARGS eval --exact "${data}/ramp.fll" x=4 STDOUT_LINES "y=4")
+fuzzynav_cli_test(check_unknown_extension ARGS check "${data}/ramp_fll.txt" EXIT 1
+                  STDERR_REGEX "ramp_fll.txt: unknown rulebase format '.txt'" STDOUT_EMPTY)
+fuzzynav_cli_test(check_bad_from ARGS check "${data}/ramp.fll" --from xml EXIT 2
+                  STDERR_REGEX "--from needs a format \\(json, fll, fis or fcl\\), got 'xml'")
+fuzzynav_cli_test(broken_fll_number ARGS check "${data}/broken_number.fll" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "broken_number\\.fll:8: expected a number, got 'ten' 'term: hi Ramp 0.000 ten'")
+fuzzynav_cli_test(broken_fll_rule ARGS eval "${data}/broken_rule.fll" x=1 EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "broken_rule\\.fll:26: 1:9: unknown term 'high' of 'x'"
+                               "'rule: if x is high then y is ten'")
+fuzzynav_cli_test(convert_one_argument ARGS convert "${data}/ramp.fll" EXIT 2
+                  STDERR_REGEX "convert needs IN and OUT")
+fuzzynav_cli_test(convert_unknown_out ARGS convert "${data}/ramp.fll" "${CMAKE_CURRENT_BINARY_DIR}/x.txt"
+                  EXIT 2 STDERR_REGEX "give --to FORMAT")
+
+# Conversions chained through files: FLL -> JSON -> FIS -> FCL -> FLL, each evaluated.
+set(out "${CMAKE_CURRENT_BINARY_DIR}/converted")
+file(MAKE_DIRECTORY "${out}")
+fuzzynav_cli_test(convert_fll_json ARGS convert "${data}/ramp.fll" "${out}/ramp.json" STDOUT_EMPTY)
+fuzzynav_cli_test(convert_json_fll ARGS convert "${out}/ramp.json" "${out}/ramp_back.txt" --to fll
+                  STDOUT_EMPTY)
+fuzzynav_cli_test(eval_converted_json ARGS eval "${out}/ramp.json" x=2.5 STDOUT_LINES "y=2.5")
+fuzzynav_cli_test(eval_converted_fll ARGS eval "${out}/ramp_back.txt" --from fll x=9
+                  STDOUT_LINES "y=9")
+set_tests_properties(cli.convert_fll_json PROPERTIES FIXTURES_SETUP cli_ramp_json)
+set_tests_properties(cli.convert_json_fll PROPERTIES FIXTURES_SETUP cli_ramp_back
+                                                     FIXTURES_REQUIRED cli_ramp_json)
+set_tests_properties(cli.eval_converted_json PROPERTIES FIXTURES_REQUIRED cli_ramp_json)
+set_tests_properties(cli.eval_converted_fll PROPERTIES FIXTURES_REQUIRED cli_ramp_back)
+# A broken input writes nothing: the output file does not appear.
+fuzzynav_cli_test(convert_broken ARGS convert "${data}/broken_rule.fll" "${out}/never.json"
+                  EXIT 1 STDOUT_EMPTY STDERR_REGEX "broken_rule\\.fll:26:")
+fuzzynav_cli_test(convert_broken_wrote_nothing ARGS check "${out}/never.json" EXIT 1
+                  STDERR_REGEX "never.json: no such file")
+set_tests_properties(cli.convert_broken PROPERTIES FIXTURES_SETUP cli_never)
+set_tests_properties(cli.convert_broken_wrote_nothing PROPERTIES FIXTURES_REQUIRED cli_never)
+fuzzynav_cli_test(convert_json_fis ARGS convert "${out}/ramp.json" "${out}/ramp.fis" STDOUT_EMPTY)
+fuzzynav_cli_test(convert_fis_fcl ARGS convert "${out}/ramp.fis" "${out}/ramp.fcl" STDOUT_EMPTY)
+fuzzynav_cli_test(eval_converted_fis ARGS eval "${out}/ramp.fis" x=1.5 STDOUT_LINES "y=1.5")
+fuzzynav_cli_test(eval_converted_fcl ARGS eval "${out}/ramp.fcl" x=6 STDOUT_LINES "y=6")
+fuzzynav_cli_test(check_converted_fcl ARGS check "${out}/ramp.fcl"
+                  STDOUT_REGEX "name: ramp\n" "OK: 1 input, 1 output, 2 rules\n")
+set_tests_properties(cli.convert_json_fis PROPERTIES FIXTURES_SETUP cli_ramp_fis
+                                                     FIXTURES_REQUIRED cli_ramp_json)
+set_tests_properties(cli.convert_fis_fcl PROPERTIES FIXTURES_SETUP cli_ramp_fcl
+                                                    FIXTURES_REQUIRED cli_ramp_fis)
+set_tests_properties(cli.eval_converted_fis PROPERTIES FIXTURES_REQUIRED cli_ramp_fis)
+set_tests_properties(cli.eval_converted_fcl cli.check_converted_fcl PROPERTIES
+                     FIXTURES_REQUIRED cli_ramp_fcl)
+# What a format cannot hold is refused, naming it (and/or mixed in one FIS rule).
+fuzzynav_cli_test(convert_fis_refuses ARGS convert "${data}/linear.json" "${out}/linear.fis"
+                  EXIT 1 STDERR_REGEX "linear.fis: FIS cannot write rule .* mixes .and. and .or." STDOUT_EMPTY)
+# lock-previous: rows in order carry the previous outputs (nan, then 7 at x = 10, kept at 3).
+fuzzynav_cli_test(eval_csv_lock_previous ARGS eval "${data}/locked.fll" --csv
+                  STDIN "${data}/locked.csv" STDOUT_FILE "${data}/locked.expected")

@@ -356,9 +356,10 @@ TEST(JsonRoundTrip, CppBuiltSpecWithEveryFieldSet) {
 TEST(JsonWrite, WritesEveryFieldInOrder) {
   const Json doc = Json::parse(fuzzy::to_json(fuzzy::from_json(k_rulebase)));
   using Keys = std::vector<std::string>;
-  EXPECT_EQ(keys_of(doc),
-            (Keys{"$schema", "name", "description", "inputs", "outputs", "rule_blocks"}));
+  EXPECT_EQ(keys_of(doc), (Keys{"$schema", "name", "description", "compatibility", "inputs",
+                                "outputs", "rule_blocks"}));
   EXPECT_EQ(doc["$schema"], "rulebase.schema.json");
+  EXPECT_EQ(doc["compatibility"], "exact");
   EXPECT_EQ(keys_of(doc["inputs"][1]),
             (Keys{"name", "description", "enabled", "range", "lock_range", "terms"}));
   EXPECT_EQ(keys_of(doc["inputs"][1]["terms"][0]), (Keys{"name", "shape", "params", "height"}));
@@ -718,7 +719,7 @@ TEST(JsonErrors, UnknownKeyListsValidKeys) {
   message = error_of(with(base(), "/outputs/0/terms/0/heigth", 1));
   EXPECT_TRUE(starts_with(message,
                           "/outputs/0/terms/0/heigth: unknown key 'heigth' (valid: "
-                          "name, shape, params, height); did you mean 'height'?"));
+                          "name, shape, params, height, expression); did you mean 'height'?"));
   // An activation key that does not apply to its method is a mistake too.
   message = error_of(with(base(), "/rule_blocks/1/activation",
                           Json::parse(R"({"method": "highest", "count": 2, "threshold": 0.5})")));
@@ -987,6 +988,13 @@ TEST(JsonSchema, ParameterCountsAgreeWithCheckParams) {
     ASSERT_TRUE(shape.has_value());
     const Json params = rule["then"]["properties"]["params"];
     EXPECT_TRUE(params.contains("description"));
+    if (*shape == fuzzy::Shape::function) {
+      // No parameters: the formula is the term's expression.
+      EXPECT_EQ(params["maxItems"].get<std::size_t>(), 0u);
+      EXPECT_EQ(fuzzy::check_params(*shape, {}, 0), std::nullopt);
+      EXPECT_NE(fuzzy::check_params(*shape, std::vector<double>{1.0}, 0), std::nullopt);
+      continue;
+    }
     const auto n = params["minItems"].get<std::size_t>();
     // Ascending parameters 0, 1, 2, ... satisfy every shape's order rule.
     std::vector<double> p;
@@ -1054,7 +1062,18 @@ TEST(JsonSchema, PropertiesAreTheLoadersKeys) {
 
 TEST(JsonSchema, RequiredKeysAreTheLoadersRequiredKeys) {
   for (const ObjectCase& c : object_cases()) {
-    const auto required = strings_of(c.definition.value("required", Json::array()));
+    auto required = strings_of(c.definition.value("required", Json::array()));
+    // Keys required by a condition on the shape (a function term has an
+    // expression instead of params): the branch that applies to the sample.
+    for (const Json& rule : c.definition.value("allOf", Json::array())) {
+      if (!rule.contains("else") || !rule["if"]["properties"].contains("shape")) continue;
+      const Json sample = base()[ptr(c.pointer)];
+      const bool applies = sample.value("shape", "") == rule["if"]["properties"]["shape"]["const"];
+      const Json& branch = applies ? rule["then"] : rule["else"];
+      for (const std::string& key : strings_of(branch.value("required", Json::array()))) {
+        required.push_back(key);
+      }
+    }
     for (const std::string& key : keys_of(c.definition["properties"])) {
       SCOPED_TRACE(c.pointer + "/" + key);
       const Json doc = base();

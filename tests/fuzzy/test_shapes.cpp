@@ -135,6 +135,8 @@ std::vector<double> random_params(Shape shape, std::mt19937_64& rng) {
       for (double& v : p) v = u(rng);
       return p;
     }
+    case Shape::function:
+      return {};  // an expression, not parameters: tested in test_function.cpp
   }
   return {};
 }
@@ -172,6 +174,9 @@ std::vector<Shape> shapes_where(bool (*keep)(Shape)) {
   return v;
 }
 bool gives_degrees(Shape s) { return !fuzzy::is_takagi_sugeno(s); }
+// The parametric shapes (every shape but `function`, whose laws depend on its
+// expression; test_function.cpp covers it).
+bool parametric(Shape s) { return s != Shape::function; }
 
 // Shapes whose membership is a degree of x (constant and linear give values).
 class DegreeShape : public EveryShape {};
@@ -384,7 +389,7 @@ TEST_P(MonotonicShape, TsukamotoInvertsMonotonicShapes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, EveryShape, ::testing::ValuesIn(fuzzy::all_shapes()),
+INSTANTIATE_TEST_SUITE_P(All, EveryShape, ::testing::ValuesIn(shapes_where(parametric)),
                          [](const auto& param_info) { return test_name(param_info.param); });
 INSTANTIATE_TEST_SUITE_P(All, DegreeShape, ::testing::ValuesIn(shapes_where(gives_degrees)),
                          [](const auto& param_info) { return test_name(param_info.param); });
@@ -755,7 +760,8 @@ TEST(ShapeNames, RoundTripAndKinds) {
       "spike",    "cosine",    "gaussian",           "gaussian-product",
       "bell",     "sigmoid",   "sigmoid-difference", "sigmoid-product",
       "s-shape",  "z-shape",   "pi-shape",           "concave",
-      "binary",   "discrete",  "constant",           "linear"};
+      "binary",   "discrete",  "constant",           "linear",
+      "function"};
   ASSERT_EQ(fuzzy::all_shapes().size(), names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     const Shape s = fuzzy::all_shapes()[i];
@@ -765,7 +771,7 @@ TEST(ShapeNames, RoundTripAndKinds) {
   }
   EXPECT_EQ(fuzzy::shape_from_string("Triangle"), std::nullopt);
   EXPECT_EQ(fuzzy::shape_from_string("gaussian_product"), std::nullopt);
-  EXPECT_EQ(fuzzy::shape_from_string("function"), std::nullopt);
+  EXPECT_EQ(fuzzy::shape_from_string("Function"), std::nullopt);
 
   auto set_of = [](bool (*pred)(Shape) noexcept) {
     std::vector<Shape> out;
@@ -780,7 +786,8 @@ TEST(ShapeNames, RoundTripAndKinds) {
   EXPECT_EQ(set_of(fuzzy::is_monotonic),
             (std::vector<Shape>{Shape::ramp, Shape::sigmoid, Shape::s_shape, Shape::z_shape,
                                 Shape::concave}));
-  EXPECT_EQ(set_of(fuzzy::is_takagi_sugeno), (std::vector<Shape>{Shape::constant, Shape::linear}));
+  EXPECT_EQ(set_of(fuzzy::is_takagi_sugeno),
+            (std::vector<Shape>{Shape::constant, Shape::linear, Shape::function}));
 }
 
 // ------------------------------------------------------- polyline by hand

@@ -163,6 +163,43 @@ TEST(Allocation, EvaluateDoesNotAllocate) {
   EXPECT_TRUE(std::isfinite(y[0]));
 }
 
+// fuzzylite's features: a function term on an input and on outputs (reading
+// inputs and an earlier output), an output in an antecedent, lock-previous
+// with caller-held state and Compatibility::fuzzylite.
+TEST(Allocation, FunctionTermsChainsAndLockPreviousDoNotAllocate) {
+  fuzzy::EngineSpec s = mixed_spec();
+  s.compatibility = fuzzy::Compatibility::fuzzylite;
+  Term bump{"bump", Shape::function, {}, 1.0, "max(0, 1 - fabs(x - 5) / 3) ^ 2"};
+  s.inputs[0].terms.push_back(bump);
+  fuzzy::OutputVariable f;
+  f.name = "f";
+  f.min = -100;
+  f.max = 100;
+  f.defuzzifier = Defuzzifier::weighted_average;
+  f.aggregation.reset();
+  f.lock_previous = true;
+  f.terms = {Term{"g", Shape::function, {}, 1.0, "sin(a) * b + exact / 3 - x"}};
+  s.outputs.push_back(f);
+  s.rule_blocks[0].rules.push_back("if a is bump and exact is very large then f is g");
+  s.rule_blocks[0].rules.push_back("if tsk is small or b is hi then f is g");
+  const fuzzy::Engine e(s);
+  const Eigen::MatrixXd in = random_inputs(2000, 2, -1, 11);
+  double x[2];
+  double y[4] = {0, 0, 0, 0};
+  long fired = 0;
+  const long n = allocations_during([&] {
+    for (Eigen::Index i = 0; i < in.rows(); ++i) {
+      x[0] = in(i, 0);
+      x[1] = in(i, 1);
+      e.evaluate(std::span<const double>(x, 2), std::span<const double>(y, 4),
+                 std::span<double>(y, 4));
+      fired += std::isfinite(y[3]) ? 1 : 0;
+    }
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_GT(fired, 1000);
+}
+
 TEST(Allocation, LargeEngineAllocatesOnlyOnAThreadsFirstCall) {
   const fuzzy::Engine e(large_spec());
   double x[4] = {0.3, 0.5, 0.7, 0.1};

@@ -361,11 +361,14 @@ TEST(Validate, RuleSyntaxErrorsKeepTheirPosition) {
             "/rule_blocks/0/rules/1: 1:45: rule weight must be a number in [0, 1], got '2'");
 }
 
-TEST(Validate, AntecedentsNameInputs) {
+TEST(Validate, AntecedentsMayNameOutputs) {
+  // fuzzylite's chained engines: an output in an antecedent reads the degree
+  // its term was activated to by the rules before.
   EngineSpec s = tipper();
   s.rule_blocks[0].rules[2] = "if tip is cheap then tip is generous";
-  EXPECT_EQ(error_of(s),
-            "/rule_blocks/0/rules/2: 1:4: 'tip' is an output; antecedents name input variables");
+  EXPECT_EQ(error_of(s), "no error");
+  s.rule_blocks[0].rules[2] = "if tip is stingy then tip is generous";
+  EXPECT_EQ(error_of(s).substr(0, 54), "/rule_blocks/0/rules/2: 1:11: unknown term 'stingy' of");
 }
 
 TEST(Validate, UnknownAntecedentVariable) {

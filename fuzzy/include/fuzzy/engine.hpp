@@ -81,6 +81,13 @@ class Engine {
   /// Never throws and performs no heap allocation (engines needing more than
   /// 32 KiB of scratch use one buffer per thread, allocated on its first call).
   void evaluate(std::span<const double> inputs, std::span<double> outputs) const noexcept;
+  /// fuzzylite's `lock-previous`, with the state kept by the caller: as
+  /// `evaluate(inputs, outputs)`, except that an output with `lock_previous`
+  /// for which no rule fires takes `previous[o]` (when it is not NaN) instead
+  /// of its default. Pass the outputs of the previous call (NaN at first);
+  /// `previous` may be the same array as `outputs`. Never throws, no allocation.
+  void evaluate(std::span<const double> inputs, std::span<const double> previous,
+                std::span<double> outputs) const noexcept;
   /// Convenience: returns the outputs (allocates the returned vector).
   std::vector<double> evaluate(std::span<const double> inputs) const;
 

@@ -1,12 +1,32 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fuzzy/rule.hpp>
 #include <fuzzy/variable.hpp>
 
 namespace fuzzy {
+
+/// The numerical conventions of an engine where fuzzylite 6 and fuzzynav differ.
+enum class Compatibility {
+  /// fuzzynav's (docs/engine.md): a rule fires when its strength is > 0;
+  /// each consequent hedges the rule's degree; exact Tsukamoto inverses.
+  exact,
+  /// fuzzylite 6's, which the FLL, FIS and FCL importers select so that an
+  /// imported engine gives fuzzylite's numbers (docs/interop.md): a rule fires
+  /// only when its strength is >= 1e-6 (fuzzylite's Op::isGt); a consequent's
+  /// hedged degree carries over to the next consequents of its rule; the
+  /// Tsukamoto values of ramp, sigmoid, s-shape, z-shape and concave use
+  /// fuzzylite's formulas (unclamped, ignoring the height).
+  fuzzylite,
+};
+
+/// `"exact"` or `"fuzzylite"`.
+std::string_view to_string(Compatibility c) noexcept;
+std::optional<Compatibility> compatibility_from_string(std::string_view name) noexcept;
 
 /// The description of a fuzzy engine: plain, copyable, comparable data that
 /// a user builds in C++ or loads from a file. `Engine` is compiled from it.
@@ -16,6 +36,8 @@ struct EngineSpec {
   std::vector<InputVariable> inputs;
   std::vector<OutputVariable> outputs;
   std::vector<RuleBlock> rule_blocks;
+  /// Whose numerical conventions `Engine` follows.
+  Compatibility compatibility = Compatibility::exact;
 
   friend bool operator==(const EngineSpec&, const EngineSpec&) = default;
 };

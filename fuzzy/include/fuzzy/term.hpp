@@ -33,6 +33,7 @@ namespace fuzzy {
 /// | discrete             | x1 y1 x2 y2 ...  (x ascending, y >= 0)   |
 /// | constant             | value            (Takagi-Sugeno output)  |
 /// | linear               | c_1 ... c_n k    (one per input, then k) |
+/// | function             | none: `Term::expression` holds its formula |
 enum class Shape {
   triangle,
   trapezoid,
@@ -54,6 +55,7 @@ enum class Shape {
   discrete,
   constant,
   linear,
+  function,
 };
 
 /// Every shape, in declaration order.
@@ -70,17 +72,28 @@ bool is_piecewise_linear(Shape shape) noexcept;
 /// True for shapes that are monotonic in x and can be inverted, as Tsukamoto
 /// needs (ramp, sigmoid, s-shape, z-shape, concave).
 bool is_monotonic(Shape shape) noexcept;
-/// True for shapes whose value does not depend on x (constant, linear):
-/// Takagi-Sugeno consequents.
+/// True for the shapes a weighted defuzzifier reads as a value (constant,
+/// linear, function): Takagi-Sugeno consequents. A `function` consequent is
+/// evaluated with x = the activation degree, as fuzzylite does.
 bool is_takagi_sugeno(Shape shape) noexcept;
 
 /// A named membership function: a shape, its parameters and a height
 /// (the membership is scaled by `height`, in (0, 1]).
+///
+/// A `function` term has no parameters; its `expression` is a formula of `x`
+/// and of the engine's variables, fuzzylite's Function: `+ - * / % ^`, unary
+/// `-` and `!`, parentheses, comparisons `< <= > >= == !=` (1 or 0), `and`,
+/// `or`, and the functions of fuzzylite (`sin`, `fabs`, `pow`, `min`, ...;
+/// docs/interop.md lists them). An input term may read the inputs; an output
+/// term the inputs and the outputs declared before it (their values of the
+/// current evaluation). It is parsed once, when the engine is built.
 struct Term {
   std::string name;
   Shape shape = Shape::triangle;
   std::vector<double> params;
   double height = 1.0;
+  /// The formula of a `function` term; empty for every other shape.
+  std::string expression{};
 
   friend bool operator==(const Term&, const Term&) = default;
 };
@@ -94,7 +107,13 @@ std::optional<std::string> check_params(Shape shape, std::span<const double> par
 
 /// The membership of `x` in `term`, in [0, term.height]. Convenience for
 /// plotting and tests; the engine uses a compiled form. `inputs` are the
-/// input values a `linear` term reads. NaN in gives NaN.
+/// input values a `linear` term reads. NaN in gives NaN. A `function` term
+/// may only read `x` here (its variables need an engine).
 double membership(const Term& term, double x, std::span<const double> inputs = {});
+
+/// Checks the formula of a `function` term: `variables` are the names it may
+/// read besides `x`. Returns a message "column N: what 'text'", or nothing.
+std::optional<std::string> check_expression(std::string_view expression,
+                                            std::span<const std::string> variables);
 
 }  // namespace fuzzy
