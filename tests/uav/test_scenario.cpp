@@ -74,8 +74,34 @@ TEST(Scenario, EveryShippedFileRoundTrips) {
     ++files;
     const uav::ScenarioSpec s = uav::load_scenario(entry.path());
     const std::string once = uav::scenario_to_json(s);
-    const std::string twice = uav::scenario_to_json(uav::scenario_from_json(once));
-    EXPECT_EQ(once, twice) << entry.path();
+    const uav::ScenarioSpec back = uav::scenario_from_json(once);  // rulebase already resolved
+    EXPECT_EQ(once, uav::scenario_to_json(back)) << entry.path();
+    // Field by field against the file as loaded (a field both sides dropped would pass above).
+    EXPECT_EQ(back.name, s.name);
+    EXPECT_EQ(back.description, s.description);
+    EXPECT_EQ(back.model, s.model);
+    EXPECT_EQ(back.start_position, s.start_position);
+    EXPECT_EQ(back.start_heading, s.start_heading);
+    EXPECT_EQ(back.start_speed, s.start_speed);
+    EXPECT_EQ(back.path.kind, s.path.kind);
+    EXPECT_EQ(back.path.points, s.path.points);
+    EXPECT_EQ(back.path.speed, s.path.speed);
+    EXPECT_EQ(back.sensor.range, s.sensor.range);
+    EXPECT_EQ(back.sensor.field_of_view, s.sensor.field_of_view);
+    EXPECT_EQ(back.avoider.engage_distance, s.avoider.engage_distance);
+    EXPECT_EQ(back.avoider.escape_speed, s.avoider.escape_speed);
+    EXPECT_EQ(back.rulebase, s.rulebase);
+    EXPECT_EQ(back.duration, s.duration);
+    EXPECT_EQ(back.step, s.step);
+    EXPECT_EQ(back.safety_radius, s.safety_radius);
+    EXPECT_EQ(back.seed, s.seed);
+    ASSERT_EQ(back.obstacles.size(), s.obstacles.size());
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      EXPECT_EQ(back.obstacles[i].position, s.obstacles[i].position);
+      EXPECT_EQ(back.obstacles[i].heading, s.obstacles[i].heading);
+      EXPECT_EQ(back.obstacles[i].shape.index(), s.obstacles[i].shape.index());
+      EXPECT_EQ(back.obstacles[i].motion.index(), s.obstacles[i].motion.index());
+    }
   }
   EXPECT_GE(files, 8);
 }

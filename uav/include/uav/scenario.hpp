@@ -17,7 +17,8 @@ namespace uav {
                                               std::string_view source = "scenario");
 /// Reads and validates the scenario file at `path` (name defaults to the file's stem).
 [[nodiscard]] ScenarioSpec load_scenario(const std::filesystem::path& path);
-/// Writes a spec back as JSON; scenario_from_json(scenario_to_json(s)) gives s again.
+/// Writes a spec back as JSON, with the rulebase path as resolved: read it back with an empty
+/// base_dir, and scenario_from_json(scenario_to_json(s)) gives s again.
 [[nodiscard]] std::string scenario_to_json(const ScenarioSpec& spec);
 
 }  // namespace uav
