@@ -16,6 +16,20 @@ option(FUZZYNAV_INSTALL "Generate the install target" ${FUZZYNAV_MASTER_PROJECT}
 option(FUZZYNAV_WERROR "Treat warnings as errors" OFF)
 option(FUZZYNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# The Python package (bindings/): on by default when Debian's Python and pybind11 are there
+# (not in sanitizer builds: a sanitized extension cannot be loaded by an uninstrumented python).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND AND NOT FUZZYNAV_SANITIZE)
+  set(fuzzynav_python_default ${FUZZYNAV_MASTER_PROJECT})
+else()
+  set(fuzzynav_python_default OFF)
+endif()
+option(FUZZYNAV_BUILD_PYTHON "Build the Python package fuzzynav (pybind11)" ${fuzzynav_python_default})
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -36,6 +50,10 @@ endif()
 add_subdirectory(fuzzy)
 if(FUZZYNAV_BUILD_UAV)
   add_subdirectory(uav)
+endif()
+
+if(FUZZYNAV_BUILD_PYTHON AND FUZZYNAV_BUILD_UAV)
+  add_subdirectory(bindings)
 endif()
 
 if(FUZZYNAV_BUILD_EXAMPLES)

@@ -268,7 +268,12 @@ Simulation::Simulation(ScenarioSpec spec)
       }()) {}
 
 Simulation::Simulation(ScenarioSpec spec, Avoider avoider)
-    : spec_((spec.validate(), std::move(spec))),
+    : spec_([&] {
+        // The avoider's own settings govern the hand-over too.
+        spec.avoider = avoider.params();
+        spec.validate();
+        return std::move(spec);
+      }()),
       path_(Path::from_spec(spec_.path)),
       tracker_(spec_.autopilot,
                [&] {

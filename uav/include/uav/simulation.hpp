@@ -113,7 +113,8 @@ class Simulation {
  public:
   /// Validates the spec, loads the rulebase from spec.rulebase; uav::Error / fuzzy::Error.
   explicit Simulation(ScenarioSpec spec);
-  /// The same with an avoider built elsewhere (spec.rulebase is then ignored).
+  /// The same with an avoider built elsewhere: spec.rulebase is ignored and spec.avoider is
+  /// replaced by avoider.params(), which then govern the hand-over as well.
   Simulation(ScenarioSpec spec, Avoider avoider);
 
   /// Runs from the initial state to the end; each call starts afresh.

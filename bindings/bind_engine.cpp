@@ -1,0 +1,472 @@
+// fuzzynav.Engine: fuzzy::Engine with numpy in and out; evaluate_batch releases the GIL.
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+#include <Eigen/Core>
+
+#include <fuzzy/engine.hpp>
+#include <fuzzy/error.hpp>
+#include <fuzzy/interop.hpp>
+#include <fuzzy/json.hpp>
+#include <fuzzy/term.hpp>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace fuzzynav::python {
+namespace {
+
+/// The format called `name`, or nothing for None; fuzzy::Error listing the formats otherwise.
+std::optional<fuzzy::Format> format_of(const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  if (const std::optional<fuzzy::Format> f = fuzzy::format_from_string(*name)) return f;
+  throw fuzzy::Error("unknown format '" + *name + "' (formats: json, fll, fis, fcl)");
+}
+
+/// The one place where Python reads a rulebase file: every format the C++ side reads.
+fuzzy::EngineSpec load_spec(const std::filesystem::path& path,
+                            const std::optional<std::string>& format, bool exact) {
+  return fuzzy::load(path, format_of(format), fuzzy::ImportOptions{exact});
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::vector<std::string> input_names(const fuzzy::Engine& e) {
+  std::vector<std::string> out;
+  for (const fuzzy::InputVariable& v : e.spec().inputs) out.push_back(v.name);
+  return out;
+}
+
+std::vector<std::string> output_names(const fuzzy::Engine& e) {
+  std::vector<std::string> out;
+  for (const fuzzy::OutputVariable& v : e.spec().outputs) out.push_back(v.name);
+  return out;
+}
+
+std::size_t checked_input(const fuzzy::Engine& e, const std::string& name, const char* where) {
+  const std::optional<std::size_t> i = e.input_index(name);
+  if (!i) {
+    throw fuzzy::Error(std::string(where) + ": unknown input '" + name +
+                       "' (inputs: " + join_names(input_names(e)) + ")");
+  }
+  return *i;
+}
+
+/// One sample from a dict {name: value} and/or keyword arguments, or a sequence in input order.
+std::vector<double> sample_of(const fuzzy::Engine& e, const py::object& inputs,
+                              const py::kwargs& kwargs, const char* where) {
+  const std::size_t k = e.input_count();
+  if (!inputs.is_none() && !py::isinstance<py::dict>(inputs)) {
+    if (kwargs.size() > 0) {
+      throw fuzzy::Error(std::string(where) +
+                         ": give the inputs as a sequence or by name, not both");
+    }
+    std::vector<double> values = inputs.cast<std::vector<double>>();
+    if (values.size() != k) {
+      throw fuzzy::Error(std::string(where) + ": expected " + std::to_string(k) + " inputs (" +
+                         join_names(input_names(e)) + "), got " + std::to_string(values.size()));
+    }
+    return values;
+  }
+  std::vector<double> values(k);
+  std::vector<bool> seen(k, false);
+  const auto take = [&](const py::dict& d) {
+    for (const auto& [key, value] : d) {
+      const std::size_t i = checked_input(e, key.cast<std::string>(), where);
+      if (seen[i]) {
+        throw fuzzy::Error(std::string(where) + ": input '" + key.cast<std::string>() +
+                           "' given twice");
+      }
+      seen[i] = true;
+      values[i] = value.cast<double>();
+    }
+  };
+  if (!inputs.is_none()) take(inputs.cast<py::dict>());
+  take(kwargs);
+  std::vector<std::string> missing;
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!seen[i]) missing.push_back(e.spec().inputs[i].name);
+  }
+  if (!missing.empty()) {
+    throw fuzzy::Error(std::string(where) + ": missing input" + (missing.size() > 1 ? "s " : " ") +
+                       join_names(missing));
+  }
+  return values;
+}
+
+py::dict outputs_dict(const fuzzy::Engine& e, std::span<const double> values) {
+  py::dict out;
+  for (std::size_t o = 0; o < e.output_count(); ++o) {
+    out[py::str(e.spec().outputs[o].name)] = values[o];
+  }
+  return out;
+}
+
+using FArray = py::array_t<double, py::array::f_style | py::array::forcecast>;
+
+/// Runs the batch (rows = samples) into a new Fortran-ordered (n, m) array, GIL released.
+FArray run_batch(const fuzzy::Engine& e, const Eigen::Ref<const Eigen::MatrixXd>& in,
+                 unsigned threads) {
+  const auto m = static_cast<py::ssize_t>(e.output_count());
+  FArray out({static_cast<py::ssize_t>(in.rows()), m});
+  Eigen::Map<Eigen::MatrixXd> out_map(out.mutable_data(), in.rows(), m);
+  py::gil_scoped_release release;
+  e.evaluate_batch(in, out_map, threads);
+  return out;
+}
+
+py::object evaluate_batch(const fuzzy::Engine& e, const py::object& inputs, unsigned threads) {
+  const auto k = static_cast<Eigen::Index>(e.input_count());
+  if (py::isinstance<py::dict>(inputs)) {
+    const py::dict d = inputs.cast<py::dict>();
+    std::vector<FArray> columns(static_cast<std::size_t>(k));
+    std::vector<bool> seen(static_cast<std::size_t>(k), false);
+    py::ssize_t n = -1;
+    for (const auto& [key, value] : d) {
+      const std::string name = key.cast<std::string>();
+      const std::size_t i = checked_input(e, name, "evaluate_batch");
+      FArray column = FArray::ensure(value);
+      if (!column || column.ndim() != 1) {
+        throw fuzzy::Error("evaluate_batch: input '" + name + "' must be a 1-D array of numbers");
+      }
+      if (n >= 0 && column.shape(0) != n) {
+        throw fuzzy::Error("evaluate_batch: input '" + name + "' has " +
+                           std::to_string(column.shape(0)) + " values, the others " +
+                           std::to_string(n));
+      }
+      n = column.shape(0);
+      seen[i] = true;
+      columns[i] = std::move(column);
+    }
+    std::vector<std::string> missing;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (!seen[i]) missing.push_back(e.spec().inputs[i].name);
+    }
+    if (!missing.empty()) {
+      throw fuzzy::Error(std::string("evaluate_batch: missing input") +
+                         (missing.size() > 1 ? "s " : " ") + join_names(missing));
+    }
+    Eigen::MatrixXd in(n < 0 ? 0 : n, k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      in.col(i) =
+          Eigen::Map<const Eigen::VectorXd>(columns[static_cast<std::size_t>(i)].data(), in.rows());
+    }
+    const FArray out = run_batch(e, in, threads);
+    py::dict result;
+    for (std::size_t o = 0; o < e.output_count(); ++o) {
+      result[py::str(e.spec().outputs[o].name)] =
+          out[py::make_tuple(py::slice(py::none(), py::none(), py::none()), o)];
+    }
+    return result;
+  }
+  const FArray in = FArray::ensure(inputs);
+  if (!in) throw fuzzy::Error("evaluate_batch: expected an (n, k) array or a dict of arrays");
+  if (in.ndim() == 1 && k == 1) {
+    return run_batch(e, Eigen::Map<const Eigen::MatrixXd>(in.data(), in.shape(0), 1), threads);
+  }
+  if (in.ndim() != 2 || in.shape(1) != k) {
+    std::string shape;
+    for (py::ssize_t i = 0; i < in.ndim(); ++i) {
+      shape += (i ? ", " : "") + std::to_string(in.shape(i));
+    }
+    throw fuzzy::Error("evaluate_batch: expected an array of shape (n, " + std::to_string(k) +
+                       ") with the inputs " + join_names(input_names(e)) + " as columns, got (" +
+                       shape + ")");
+  }
+  return run_batch(e, Eigen::Map<const Eigen::MatrixXd>(in.data(), in.shape(0), k), threads);
+}
+
+py::dict explain(const fuzzy::Engine& e, const std::vector<double>& sample, std::size_t samples) {
+  const fuzzy::Explanation x = e.explain(sample, samples);
+  const fuzzy::EngineSpec& spec = e.spec();
+  py::dict inputs, memberships;
+  for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
+    inputs[py::str(spec.inputs[i].name)] = x.inputs[i];
+    py::dict terms;
+    for (std::size_t t = 0; t < spec.inputs[i].terms.size(); ++t) {
+      terms[py::str(spec.inputs[i].terms[t].name)] = x.memberships[i][t];
+    }
+    memberships[py::str(spec.inputs[i].name)] = terms;
+  }
+  py::list rules;
+  for (const fuzzy::Explanation::RuleFiring& r : x.rules) {
+    rules.append(py::dict("block"_a = r.block, "text"_a = r.text, "strength"_a = r.strength,
+                          "activated"_a = r.activated));
+  }
+  py::dict sets;
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    const fuzzy::Explanation::OutputSet& s = x.sets[o];
+    py::list activated;
+    for (const fuzzy::Explanation::ActivatedTerm& a : s.activated) {
+      activated.append(
+          py::dict("term"_a = spec.outputs[o].terms[a.term].name, "degree"_a = a.degree));
+    }
+    sets[py::str(spec.outputs[o].name)] =
+        py::dict("activated"_a = activated, "x"_a = py::array_t<double>(py::cast(s.x)),
+                 "membership"_a = py::array_t<double>(py::cast(s.membership)));
+  }
+  return py::dict("inputs"_a = inputs, "memberships"_a = memberships, "rules"_a = rules,
+                  "sets"_a = sets, "outputs"_a = outputs_dict(e, x.outputs));
+}
+
+py::object membership(const fuzzy::Engine& e, const std::string& variable, const std::string& term,
+                      const py::object& x) {
+  const fuzzy::EngineSpec& spec = e.spec();
+  if (const std::optional<std::size_t> i = e.input_index(variable)) {
+    const std::vector<fuzzy::Term>& terms = spec.inputs[*i].terms;
+    const fuzzy::Term& found = find_term(terms, variable, term);
+    const auto t = static_cast<std::size_t>(&found - terms.data());
+    return map_array(x, [&e, i, t](double v) { return e.input_membership(*i, t, v); });
+  }
+  if (const std::optional<std::size_t> o = e.output_index(variable)) {
+    const fuzzy::Term& found = find_term(spec.outputs[*o].terms, variable, term);
+    return map_array(x, [&found](double v) { return fuzzy::membership(found, v); });
+  }
+  std::vector<std::string> all = input_names(e);
+  for (const std::string& n : output_names(e)) all.push_back(n);
+  throw fuzzy::Error("membership: unknown variable '" + variable +
+                     "' (variables: " + join_names(all) + ")");
+}
+
+}  // namespace
+
+void bind_engine(py::module_& m) {
+  py::class_<fuzzy::Engine, std::shared_ptr<fuzzy::Engine>>(m, "Engine", R"doc(
+A compiled, immutable fuzzy inference engine.
+
+Build it from an `EngineSpec`, a file (`Engine.load`) or JSON (`Engine.from_json`).
+Every method is safe to call from several threads at once; `evaluate_batch` releases
+the GIL while it computes.
+
+Parameters
+----------
+spec : EngineSpec
+    Validated and compiled; FuzzyError (located message) when invalid.
+
+Examples
+--------
+>>> import fuzzynav as fz
+>>> tipper = fz.Engine.load(fz.data_path("rules", "tipper.json"))
+>>> tipper.evaluate(service=3, food=8)["tip"]  # doctest: +ELLIPSIS
+13.98...
+)doc")
+      .def(py::init<fuzzy::EngineSpec>(), "spec"_a)
+      .def_static(
+          "load",
+          [](const std::filesystem::path& path, const std::optional<std::string>& format,
+             bool exact) { return fuzzy::Engine(load_spec(path, format, exact)); },
+          "path"_a, "format"_a = py::none(), "exact"_a = false, R"doc(
+Reads the rulebase file at `path`: fuzzynav JSON, fuzzylite FLL, MATLAB FIS or IEC FCL.
+
+Parameters
+----------
+path : str or os.PathLike
+format : {"json", "fll", "fis", "fcl"} or None, optional
+    None: from the extension (``.json``, ``.fll``, ``.fis``, ``.fcl``).
+exact : bool, optional
+    Foreign formats: False (default) reproduces fuzzylite's numbers (its sampling
+    resolution and conventions, docs/interop.md); True gives fuzzynav's exact ones.
+
+Returns
+-------
+Engine
+
+Raises
+------
+FuzzyError
+    The message starts with the path and names the place of the mistake.
+)doc")
+      .def_static(
+          "parse",
+          [](const std::string& text, const std::string& format, bool exact,
+             const std::string& source) {
+            return fuzzy::Engine(
+                fuzzy::parse(text, *format_of(format), source, fuzzy::ImportOptions{exact}));
+          },
+          "text"_a, "format"_a = "json", "exact"_a = false, "source"_a = "<input>", R"doc(
+Builds an engine from rulebase text in `format` (``"json"``, ``"fll"``, ``"fis"``,
+``"fcl"``); `source` names the text in error messages; `exact` as for `load`.
+)doc")
+      .def_static(
+          "from_json",
+          [](const py::object& source) {
+            return fuzzy::Engine(fuzzy::from_json(json_text(source)));
+          },
+          "source"_a, R"doc(
+Builds an engine from a JSON rulebase.
+
+Parameters
+----------
+source : str or dict
+    The JSON text, or the same structure as Python dicts and lists.
+
+Returns
+-------
+Engine
+)doc")
+      .def(
+          "to_json", [](const fuzzy::Engine& e) { return fuzzy::to_json(e.spec()); },
+          "The engine's spec as a JSON rulebase (str); `Engine.from_json` reads it back.")
+      .def(
+          "save",
+          [](const fuzzy::Engine& e, const std::filesystem::path& path,
+             const std::optional<std::string>& format) {
+            fuzzy::save(e.spec(), path, format_of(format));
+          },
+          "path"_a, "format"_a = py::none(),
+          "Writes the spec to `path` atomically, in `format` (None: from the extension).")
+      .def(
+          "to_string",
+          [](const fuzzy::Engine& e, const std::string& format) {
+            return fuzzy::write(e.spec(), *format_of(format));
+          },
+          "format"_a = "json",
+          "The spec as text in `format` (``\"json\"``, ``\"fll\"``, ``\"fis\"``, "
+          "``\"fcl\"``); FuzzyError naming what the format cannot express.")
+      .def_property_readonly(
+          "spec", [](const fuzzy::Engine& e) { return e.spec(); }, "The EngineSpec (a copy).")
+      .def_property_readonly(
+          "name", [](const fuzzy::Engine& e) { return e.spec().name; }, "The rulebase's name.")
+      .def_property_readonly("description",
+                             [](const fuzzy::Engine& e) { return e.spec().description; })
+      .def_property_readonly("type", &fuzzy::Engine::type,
+                             "\"Mamdani\", \"Larsen\", \"Takagi-Sugeno\", \"Tsukamoto\" or "
+                             "\"hybrid\".")
+      .def_property_readonly(
+          "inputs", [](const fuzzy::Engine& e) { return e.spec().inputs; },
+          "The input variables (list of InputVariable, in evaluation order).")
+      .def_property_readonly(
+          "outputs", [](const fuzzy::Engine& e) { return e.spec().outputs; },
+          "The output variables (list of OutputVariable, in evaluation order).")
+      .def_property_readonly("rule_blocks",
+                             [](const fuzzy::Engine& e) { return e.spec().rule_blocks; })
+      .def_property_readonly("input_names", &input_names, "Input names in column order.")
+      .def_property_readonly("output_names", &output_names, "Output names in column order.")
+      .def(
+          "evaluate",
+          [](const fuzzy::Engine& e, const py::object& inputs, const py::kwargs& kwargs) {
+            const std::vector<double> x = sample_of(e, inputs, kwargs, "evaluate");
+            std::vector<double> y(e.output_count());
+            e.evaluate(x, y);
+            return outputs_dict(e, y);
+          },
+          "inputs"_a = py::none(), R"doc(
+Evaluates one sample.
+
+Parameters
+----------
+inputs : dict or sequence of float, optional
+    ``{name: value}``, or the values in the order of `input_names`.
+**kwargs : float
+    Inputs by name: ``engine.evaluate(service=3, food=8)``.
+
+Returns
+-------
+dict
+    ``{output name: float}``. An output no rule fires for takes its default (NaN
+    when none is declared); a NaN input fires no rule.
+
+Raises
+------
+FuzzyError
+    For a missing, unknown or repeated input.
+)doc")
+      .def("evaluate_batch", &evaluate_batch, "inputs"_a, "threads"_a = 1, R"doc(
+Evaluates many samples; the GIL is released during the computation.
+
+Parameters
+----------
+inputs : array_like of shape (n, k), or dict of 1-D arrays
+    Rows are samples, columns the inputs in the order of `input_names` (a 1-D array
+    is accepted when k == 1); or ``{input name: array of n values}``.
+threads : int, optional
+    Threads to split the rows among; 0 = hardware concurrency. Default 1.
+
+Returns
+-------
+numpy.ndarray of shape (n, m), or dict
+    Columns are the outputs in the order of `output_names` (a Fortran-ordered
+    float64 array); for dict input, ``{output name: array of n values}``.
+
+Raises
+------
+FuzzyError
+    On a shape mismatch or a missing or unknown input name.
+)doc")
+      .def(
+          "explain",
+          [](const fuzzy::Engine& e, const py::object& inputs, std::size_t samples,
+             const py::kwargs& kwargs) {
+            return explain(e, sample_of(e, inputs, kwargs, "explain"), samples);
+          },
+          "inputs"_a = py::none(), "samples"_a = 101, R"doc(
+Evaluates one sample and reports every intermediate quantity.
+
+Parameters
+----------
+inputs : dict or sequence of float, optional
+    As for `evaluate`; keyword arguments are accepted too.
+samples : int, optional
+    Points of each aggregated output set reported. Default 101.
+
+Returns
+-------
+dict
+    ``inputs`` ({name: value after lock-range clamping}), ``memberships``
+    ({input: {term: degree}}), ``rules`` (list of dicts with ``block``, ``text``,
+    ``strength``, ``activated``), ``sets`` ({output: {``activated``: list of
+    {``term``, ``degree``}, ``x``: array, ``membership``: array}}) and
+    ``outputs`` ({output: value}).
+)doc")
+      .def("membership", &membership, "variable"_a, "term"_a, "x"_a, R"doc(
+The membership of `x` in term `term` of variable `variable`.
+
+Parameters
+----------
+variable : str
+    An input or output name.
+term : str
+x : float or array_like
+
+Returns
+-------
+float or numpy.ndarray
+    Same shape as `x`.
+)doc")
+      .def(
+          py::pickle([](const fuzzy::Engine& e) { return fuzzy::to_json(e.spec()); },
+                     [](const std::string& text) { return fuzzy::Engine(fuzzy::from_json(text)); }))
+      .def("__repr__", [](const fuzzy::Engine& e) {
+        return "<fuzzynav.Engine '" + e.spec().name + "' (" + e.type() +
+               "): " + join_names(input_names(e)) + " -> " + join_names(output_names(e)) + ">";
+      });
+
+  m.attr("FORMATS") = py::make_tuple("json", "fll", "fis", "fcl");
+
+  m.def(
+      "membership",
+      [](const fuzzy::Term& term, const py::object& x) {
+        return map_array(x, [&term](double v) { return fuzzy::membership(term, v); });
+      },
+      "term"_a, "x"_a, "The membership of `x` (float or array) in `term` (same shape as `x`).");
+}
+
+}  // namespace fuzzynav::python

@@ -1,0 +1,478 @@
+// fuzzynav.uav: scenarios, runs (numpy arrays and a metrics dict) and the fuzzy avoider alone.
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <fuzzy/engine.hpp>
+#include <uav/avoider.hpp>
+#include <uav/obstacle.hpp>
+#include <uav/path.hpp>
+#include <uav/report.hpp>
+#include <uav/scenario.hpp>
+#include <uav/simulation.hpp>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace fuzzynav::python {
+namespace {
+
+/// A finished run with what plotting it needs: the scenario and points of the planned path.
+struct Run {
+  uav::ScenarioSpec spec;
+  uav::Result result;
+  std::vector<uav::Vec2> path;  ///< X*(t) at k_path_points instants over the path's duration
+};
+
+constexpr int k_path_points = 400;
+
+Run run_scenario(const uav::ScenarioSpec& spec, const std::optional<uav::Avoider>& avoider) {
+  py::gil_scoped_release release;
+  uav::Simulation sim = avoider ? uav::Simulation(spec, *avoider) : uav::Simulation(spec);
+  Run run{sim.spec(), sim.run(), {}};
+  const uav::Path& path = sim.path();
+  run.path.reserve(k_path_points);
+  for (int i = 0; i < k_path_points; ++i) {
+    run.path.push_back(path.sample(path.duration() * i / (k_path_points - 1)).position);
+  }
+  return run;
+}
+
+template <typename F>
+py::array_t<double> sample_column(const Run& run, F&& f) {
+  const std::vector<uav::Sample>& s = run.result.samples;
+  py::array_t<double> out(static_cast<py::ssize_t>(s.size()));
+  double* dst = out.mutable_data();
+  for (std::size_t i = 0; i < s.size(); ++i) dst[i] = f(s[i]);
+  return out;
+}
+
+py::array_t<double> points_array(const std::vector<uav::Vec2>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    a(static_cast<py::ssize_t>(i), 0) = points[i].x();
+    a(static_cast<py::ssize_t>(i), 1) = points[i].y();
+  }
+  return out;
+}
+
+py::object optional_value(const std::optional<double>& v) {
+  return v ? py::object(py::float_(*v)) : py::object(py::none());
+}
+
+py::dict metrics_dict(const uav::Metrics& m) {
+  return py::dict("collision"_a = m.collision, "min_clearance"_a = m.min_clearance,
+                  "cross_track_rms"_a = m.cross_track_rms, "cross_track_max"_a = m.cross_track_max,
+                  "path_length_ratio"_a = m.path_length_ratio,
+                  "time_to_rejoin"_a = optional_value(m.time_to_rejoin), "rejoined"_a = m.rejoined,
+                  "arrival_time"_a = optional_value(m.arrival_time),
+                  "time_avoiding"_a = m.time_avoiding, "mode_switches"_a = m.mode_switches,
+                  "avoidances"_a = m.avoidances, "duration"_a = m.duration);
+}
+
+py::list obstacles_list(const Run& run) {
+  py::list out;
+  for (std::size_t j = 0; j < run.spec.obstacles.size(); ++j) {
+    const uav::ObstacleSpec& o = run.spec.obstacles[j];
+    py::dict d;
+    if (const auto* c = std::get_if<uav::CircleShape>(&o.shape)) {
+      d["shape"] = "circle";
+      d["radius"] = c->radius;
+    } else {
+      d["shape"] = "polygon";
+      d["vertices"] = points_array(std::get<uav::PolygonShape>(o.shape).vertices);
+    }
+    const std::vector<uav::ObstaclePose>& poses = run.result.obstacle_poses[j];
+    py::array_t<double> x(static_cast<py::ssize_t>(poses.size()));
+    py::array_t<double> y(static_cast<py::ssize_t>(poses.size()));
+    py::array_t<double> heading(static_cast<py::ssize_t>(poses.size()));
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      x.mutable_data()[i] = poses[i].position.x();
+      y.mutable_data()[i] = poses[i].position.y();
+      heading.mutable_data()[i] = poses[i].heading;
+    }
+    d["moving"] = !std::holds_alternative<uav::StaticMotion>(o.motion);
+    d["x"] = x;
+    d["y"] = y;
+    d["heading"] = heading;
+    out.append(d);
+  }
+  return out;
+}
+
+uav::AvoiderParams avoider_params(double engage_distance, double release_distance,
+                                  double release_time, double head_on_band, double weight_floor,
+                                  double escape_speed) {
+  return uav::AvoiderParams{engage_distance, release_distance, release_time,
+                            head_on_band,    weight_floor,     escape_speed};
+}
+
+py::dict params_dict(const uav::AvoiderParams& p) {
+  return py::dict("engage_distance"_a = p.engage_distance,
+                  "release_distance"_a = p.release_distance, "release_time"_a = p.release_time,
+                  "head_on_band"_a = p.head_on_band, "weight_floor"_a = p.weight_floor,
+                  "escape_speed"_a = p.escape_speed);
+}
+
+constexpr const char* k_params_doc = R"doc(
+engage_distance : float, optional
+    The avoider takes control when an obstacle is detected nearer than this, ft.
+release_distance : float, optional
+    It hands control back once nothing has been nearer than this ...
+release_time : float, optional
+    ... for this long, s.
+head_on_band : float, optional
+    Bearings within +-head_on_band of the nose keep the side first chosen, rad.
+weight_floor : float, optional
+    Several obstacles are weighted by 1 / max(d, weight_floor)^2, ft.
+escape_speed : float, optional
+    Speed demanded for an obstacle moving toward the UAV, ft/s (0 = Table 1 always).
+)doc";
+
+}  // namespace
+
+void bind_uav(py::module_& m) {
+  py::list modes;
+  for (const uav::Mode mode : {uav::Mode::track, uav::Mode::avoid, uav::Mode::rejoin}) {
+    modes.append(uav::to_string(mode));
+  }
+  m.attr("MODES") = py::tuple(modes);
+
+  const uav::AvoiderParams defaults{};
+
+  // ------------------------------------------------------------------------- Decision
+  py::class_<uav::AvoidanceDecision>(m, "Decision", R"doc(
+What the avoider asks for. Unpacks as ``speed, heading_change = decision``.
+
+Attributes
+----------
+speed : float
+    Commanded speed, ft/s.
+heading_change : float
+    Change of the direction of motion, rad, positive = turn left.
+dominant : int
+    Index of the detection with the heaviest weight.
+valid : bool
+    False when there was nothing to avoid or the engine gave NaN.
+)doc")
+      .def_readonly("speed", &uav::AvoidanceDecision::speed)
+      .def_readonly("heading_change", &uav::AvoidanceDecision::heading_change)
+      .def_readonly("dominant", &uav::AvoidanceDecision::dominant)
+      .def_readonly("valid", &uav::AvoidanceDecision::valid)
+      .def("__iter__",
+           [](const uav::AvoidanceDecision& d) {
+             return py::iter(py::make_tuple(d.speed, d.heading_change));
+           })
+      .def("__repr__", [](const uav::AvoidanceDecision& d) {
+        return "Decision(speed=" + format_number(d.speed) +
+               ", heading_change=" + format_number(d.heading_change) +
+               (d.valid ? "" : ", valid=False") + ")";
+      });
+
+  // -------------------------------------------------------------------------- Avoider
+  py::class_<uav::Avoider>(m, "Avoider",
+                           (std::string(R"doc(
+The paper's fuzzy obstacle avoider, usable on its own.
+
+Parameters
+----------
+engine : fuzzynav.Engine
+    Inputs ``d`` (ft) and ``alpha`` (rad), outputs ``v`` (ft/s) and ``dtheta`` (rad),
+    e.g. ``rules/uav_avoidance.json``.)doc") +
+                            k_params_doc + R"doc(
+Examples
+--------
+>>> import fuzzynav as fz
+>>> avoider = fz.uav.Avoider.load(fz.data_path("rules", "uav_avoidance.json"))
+>>> speed, turn = avoider.command(60.0, 0.3)
+)doc")
+                               .c_str())
+      .def(py::init([](const std::shared_ptr<fuzzy::Engine>& engine, double engage_distance,
+                       double release_distance, double release_time, double head_on_band,
+                       double weight_floor, double escape_speed) {
+             return uav::Avoider(engine,
+                                 avoider_params(engage_distance, release_distance, release_time,
+                                                head_on_band, weight_floor, escape_speed));
+           }),
+           "engine"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
+           "release_distance"_a = defaults.release_distance,
+           "release_time"_a = defaults.release_time, "head_on_band"_a = defaults.head_on_band,
+           "weight_floor"_a = defaults.weight_floor, "escape_speed"_a = defaults.escape_speed)
+      .def_static(
+          "load",
+          [](const std::filesystem::path& rulebase, double engage_distance, double release_distance,
+             double release_time, double head_on_band, double weight_floor, double escape_speed) {
+            return uav::Avoider::load(
+                rulebase, avoider_params(engage_distance, release_distance, release_time,
+                                         head_on_band, weight_floor, escape_speed));
+          },
+          "rulebase"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
+          "release_distance"_a = defaults.release_distance,
+          "release_time"_a = defaults.release_time, "head_on_band"_a = defaults.head_on_band,
+          "weight_floor"_a = defaults.weight_floor, "escape_speed"_a = defaults.escape_speed,
+          "Loads the avoider's rulebase (JSON) at `rulebase`; the keywords as for Avoider().")
+      .def("command", &uav::Avoider::command, "d"_a, "alpha"_a, R"doc(
+The controller's output for one reading, without state.
+
+Parameters
+----------
+d : float
+    Distance to the obstacle, ft.
+alpha : float
+    Bearing of the obstacle relative to the heading, rad (wrapped first).
+
+Returns
+-------
+Decision
+    ``speed`` (ft/s) and ``heading_change`` (rad).
+)doc")
+      .def(
+          "command_batch",
+          [](const uav::Avoider& a, const py::array_t<double>& d,
+             const py::array_t<double>& alpha) {
+            auto speed =
+                py::vectorize([&a](double di, double ai) { return a.command(di, ai).speed; });
+            auto turn = py::vectorize(
+                [&a](double di, double ai) { return a.command(di, ai).heading_change; });
+            return py::make_tuple(speed(d, alpha), turn(d, alpha));
+          },
+          "d"_a, "alpha"_a, R"doc(
+`command` over arrays (broadcast together).
+
+Returns
+-------
+speed, heading_change : numpy.ndarray
+)doc")
+      .def("reset", &uav::Avoider::reset, "Forgets the sides chosen for head-on obstacles.")
+      .def_property_readonly(
+          "engine",
+          [](const uav::Avoider& a) { return std::make_shared<fuzzy::Engine>(a.engine()); },
+          "The fuzzynav.Engine it evaluates.")
+      .def_property_readonly(
+          "params", [](const uav::Avoider& a) { return params_dict(a.params()); },
+          "The avoider's settings (dict).")
+      .def("__repr__", [](const uav::Avoider& a) {
+        return "<fuzzynav.uav.Avoider '" + a.engine().spec().name +
+               "' engage_distance=" + format_number(a.params().engage_distance) + ">";
+      });
+
+  // --------------------------------------------------------------------------- Result
+  py::class_<Run>(m, "Result", R"doc(
+A finished run: one entry per logged sample in each array.
+
+Attributes
+----------
+t, x, y, heading, speed, cross_track, nearest : numpy.ndarray
+    Time (s), position (ft), direction of motion (rad), speed (ft/s), signed distance to
+    the path (ft, + left), smallest distance to any obstacle (ft, inf if none).
+mode : numpy.ndarray of uint8
+    Index into ``fuzzynav.uav.MODES`` (``"track"``, ``"avoid"``, ``"rejoin"``).
+detections : numpy.ndarray
+    Obstacles the sensor reported at each sample.
+metrics : dict
+    collision, min_clearance, cross_track_rms, cross_track_max, path_length_ratio,
+    time_to_rejoin, rejoined, arrival_time, time_avoiding, mode_switches, avoidances,
+    duration (None for an absent value).
+episodes : list of dict
+    Each avoidance: start, end, rejoined (s or None).
+obstacles : list of dict
+    shape (``"circle"`` with radius, or ``"polygon"`` with vertices in the obstacle's
+    frame), moving, and arrays x, y, heading of its pose at each sample.
+path : numpy.ndarray of shape (400, 2)
+    Points of the planned path.
+scenario : Scenario
+)doc")
+      .def_property_readonly("name", [](const Run& r) { return r.result.name; })
+      .def_property_readonly("scenario", [](const Run& r) { return r.spec; })
+      .def_property_readonly(
+          "t",
+          [](const Run& r) { return sample_column(r, [](const uav::Sample& s) { return s.t; }); })
+      .def_property_readonly("x",
+                             [](const Run& r) {
+                               return sample_column(
+                                   r, [](const uav::Sample& s) { return s.position.x(); });
+                             })
+      .def_property_readonly("y",
+                             [](const Run& r) {
+                               return sample_column(
+                                   r, [](const uav::Sample& s) { return s.position.y(); });
+                             })
+      .def_property_readonly("heading",
+                             [](const Run& r) {
+                               return sample_column(r,
+                                                    [](const uav::Sample& s) { return s.heading; });
+                             })
+      .def_property_readonly("speed",
+                             [](const Run& r) {
+                               return sample_column(r,
+                                                    [](const uav::Sample& s) { return s.speed; });
+                             })
+      .def_property_readonly("cross_track",
+                             [](const Run& r) {
+                               return sample_column(
+                                   r, [](const uav::Sample& s) { return s.cross_track; });
+                             })
+      .def_property_readonly("nearest",
+                             [](const Run& r) {
+                               return sample_column(r,
+                                                    [](const uav::Sample& s) { return s.nearest; });
+                             })
+      .def_property_readonly("detections",
+                             [](const Run& r) {
+                               return sample_column(r, [](const uav::Sample& s) {
+                                 return static_cast<double>(s.detections);
+                               });
+                             })
+      .def_property_readonly("mode",
+                             [](const Run& r) {
+                               const std::vector<uav::Sample>& s = r.result.samples;
+                               py::array_t<std::uint8_t> out(static_cast<py::ssize_t>(s.size()));
+                               for (std::size_t i = 0; i < s.size(); ++i) {
+                                 out.mutable_data()[i] = static_cast<std::uint8_t>(s[i].mode);
+                               }
+                               return out;
+                             })
+      .def_property_readonly("metrics", [](const Run& r) { return metrics_dict(r.result.metrics); })
+      .def_property_readonly("episodes",
+                             [](const Run& r) {
+                               py::list out;
+                               for (const uav::Episode& e : r.result.episodes) {
+                                 out.append(py::dict("start"_a = e.start, "end"_a = e.end,
+                                                     "rejoined"_a = optional_value(e.rejoined)));
+                               }
+                               return out;
+                             })
+      .def_property_readonly("obstacles", &obstacles_list)
+      .def_property_readonly("path", [](const Run& r) { return points_array(r.path); })
+      .def(
+          "to_csv", [](const Run& r) { return uav::trajectory_csv(r.result); },
+          "The trajectory as CSV text (the uav-sim format).")
+      .def(
+          "metrics_json", [](const Run& r) { return uav::metrics_json(r.spec, r.result); },
+          "The metrics and episodes as JSON text (the uav-sim format).")
+      .def(
+          "to_svg",
+          [](const Run& r) {
+            return uav::render_run_svg(r.spec, uav::Path::from_spec(r.spec.path), r.result);
+          },
+          "The run's SVG figure (the uav-sim report's).")
+      .def("__len__", [](const Run& r) { return r.result.samples.size(); })
+      .def("__repr__", [](const Run& r) {
+        const uav::Metrics& metrics = r.result.metrics;
+        return "<fuzzynav.uav.Result '" + r.result.name +
+               "': " + std::to_string(r.result.samples.size()) + " samples, " +
+               (metrics.collision ? "collision" : "no collision") +
+               ", min_clearance=" + format_number(metrics.min_clearance) + " ft>";
+      });
+
+  // ------------------------------------------------------------------------- Scenario
+  py::class_<uav::ScenarioSpec>(m, "Scenario", R"doc(
+A UAV scenario (docs/uav-scenarios.md): vehicle, path, sensor, avoider, obstacles.
+
+Build one with `Scenario.load`, `Scenario.from_json` or `Scenario.from_dict`, then
+`run` it.
+
+Examples
+--------
+>>> import fuzzynav as fz
+>>> result = fz.uav.Scenario.load(fz.data_path("uav", "scenarios", "fig9a.json")).run()
+>>> result.metrics["collision"]
+False
+)doc")
+      .def_static("load", &uav::load_scenario, "path"_a, R"doc(
+Reads and validates the scenario file at `path` (its name defaults to the file's stem).
+
+Raises
+------
+FuzzyError
+    Naming the file, the JSON pointer and the value.
+)doc")
+      .def_static(
+          "from_json",
+          [](const std::string& text, const std::filesystem::path& base_dir,
+             const std::string& source) { return uav::scenario_from_json(text, base_dir, source); },
+          "text"_a, "base_dir"_a = std::filesystem::path{}, "source"_a = "scenario",
+          R"doc(
+Reads a scenario from JSON text; a relative ``rulebase`` is resolved against `base_dir`.
+)doc")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d, const std::filesystem::path& base_dir, const std::string& source) {
+            return uav::scenario_from_json(json_text(d), base_dir, source);
+          },
+          "data"_a, "base_dir"_a = std::filesystem::path{}, "source"_a = "scenario",
+          R"doc(
+Reads a scenario from a dict of the JSON structure; a relative ``rulebase`` is resolved
+against `base_dir`.
+)doc")
+      .def(
+          "to_json", [](const uav::ScenarioSpec& s) { return uav::scenario_to_json(s); },
+          "The scenario as JSON text; `from_json` reads it back.")
+      .def(
+          "to_dict",
+          [](const uav::ScenarioSpec& s) {
+            return py::module_::import("json").attr("loads")(uav::scenario_to_json(s));
+          },
+          "The scenario as a dict of the JSON structure.")
+      .def(
+          "run",
+          [](const uav::ScenarioSpec& s, std::optional<uav::Avoider> avoider) {
+            return run_scenario(s, avoider);
+          },
+          "avoider"_a = py::none(), R"doc(
+Runs the scenario from the start (deterministic; the GIL is released).
+
+Parameters
+----------
+avoider : Avoider, optional
+    Replaces the one loaded from the scenario's rulebase.
+
+Returns
+-------
+Result
+)doc")
+      .def_readwrite("name", &uav::ScenarioSpec::name)
+      .def_readwrite("description", &uav::ScenarioSpec::description)
+      .def_readwrite("duration", &uav::ScenarioSpec::duration, "Maximum simulated time, s.")
+      .def_readwrite("step", &uav::ScenarioSpec::step, "Time step, s.")
+      .def_readwrite("seed", &uav::ScenarioSpec::seed, "Seed of the sensor noise.")
+      .def_readwrite("safety_radius", &uav::ScenarioSpec::safety_radius, "ft")
+      .def_readwrite("rulebase", &uav::ScenarioSpec::rulebase, "Path of the avoider's rulebase.")
+      .def_property_readonly(
+          "model",
+          [](const uav::ScenarioSpec& s) {
+            return s.model == uav::VehicleModel::paper ? "paper" : "unicycle";
+          },
+          "\"paper\" or \"unicycle\".")
+      .def_property_readonly(
+          "sensor_range", [](const uav::ScenarioSpec& s) { return s.sensor.range; }, "ft")
+      .def_property_readonly(
+          "field_of_view", [](const uav::ScenarioSpec& s) { return s.sensor.field_of_view; },
+          "Full angle, rad.")
+      .def_property_readonly("avoider_params",
+                             [](const uav::ScenarioSpec& s) { return params_dict(s.avoider); })
+      .def_property_readonly("obstacle_count",
+                             [](const uav::ScenarioSpec& s) { return s.obstacles.size(); })
+      .def("__repr__", [](const uav::ScenarioSpec& s) {
+        return "<fuzzynav.uav.Scenario '" + s.name + "' (" +
+               (s.model == uav::VehicleModel::paper ? "paper" : "unicycle") + " model, " +
+               std::to_string(s.obstacles.size()) + " obstacles, " + format_number(s.duration) +
+               " s)>";
+      });
+}
+
+}  // namespace fuzzynav::python
