@@ -15,6 +15,8 @@ option(FUZZYNAV_BUILD_EXAMPLES "Build the C++ examples" ${FUZZYNAV_MASTER_PROJEC
 option(FUZZYNAV_INSTALL "Generate the install target" ${FUZZYNAV_MASTER_PROJECT})
 option(FUZZYNAV_WERROR "Treat warnings as errors" OFF)
 option(FUZZYNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FUZZYNAV_BUILD_BENCHMARKS
+       "Build the benchmarks against fuzzylite (needs Google Benchmark and libfuzzylite-dev)" OFF)
 
 # The Python package (bindings/): on by default when Debian's Python and pybind11 are there
 # (not in sanitizer builds: a sanitized extension cannot be loaded by an uninstrumented python).
@@ -62,6 +64,10 @@ endif()
 
 if(FUZZYNAV_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+if(FUZZYNAV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 if(FUZZYNAV_INSTALL)

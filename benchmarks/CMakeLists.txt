@@ -1,0 +1,43 @@
+# Benchmarks of fuzzynav against fuzzylite 6 (Debian's libfuzzylite-dev), in one
+# Google Benchmark binary. Built only with -DFUZZYNAV_BUILD_BENCHMARKS=ON; run by
+# benchmarks/run.sh (never by ctest: timings are measured, not asserted).
+
+find_package(benchmark REQUIRED)
+
+find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
+find_library(FUZZYLITE_LIBRARY fuzzylite)
+if(NOT FUZZYLITE_INCLUDE_DIR OR NOT FUZZYLITE_LIBRARY)
+  message(FATAL_ERROR
+    "FUZZYNAV_BUILD_BENCHMARKS needs fuzzylite 6 (Debian: libfuzzylite-dev): "
+    "fl/Headers.h or libfuzzylite not found (set FUZZYLITE_INCLUDE_DIR and FUZZYLITE_LIBRARY)")
+endif()
+set(FUZZYLITE_EXAMPLES_DIR "/usr/share/doc/fuzzylite/examples" CACHE PATH
+    "fuzzylite's example engines (mamdani/, takagi-sugeno/)")
+if(NOT EXISTS "${FUZZYLITE_EXAMPLES_DIR}/mamdani/SimpleDimmer.fll")
+  message(FATAL_ERROR "FUZZYLITE_EXAMPLES_DIR=${FUZZYLITE_EXAMPLES_DIR} lacks mamdani/SimpleDimmer.fll")
+endif()
+if(NOT TARGET fuzzynav::uav)
+  message(FATAL_ERROR "FUZZYNAV_BUILD_BENCHMARKS needs FUZZYNAV_BUILD_UAV=ON")
+endif()
+
+add_executable(fuzzynav_bench
+  alloc_counter.cpp
+  cases.cpp
+  bench_inference.cpp
+  bench_uav.cpp
+  main.cpp
+  reference.cpp)
+fuzzynav_target_options(fuzzynav_bench)
+# fuzzylite's headers are third-party: keep our warnings off them.
+target_include_directories(fuzzynav_bench SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIR})
+target_link_libraries(fuzzynav_bench PRIVATE
+  fuzzynav::fuzzy fuzzynav::uav ${FUZZYLITE_LIBRARY} benchmark::benchmark nlohmann_json::nlohmann_json
+  Threads::Threads)
+
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _fuzzynav_bench_config)
+target_compile_definitions(fuzzynav_bench PRIVATE
+  FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FUZZYLITE_EXAMPLES_DIR="${FUZZYLITE_EXAMPLES_DIR}"
+  FUZZYNAV_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  FUZZYNAV_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  FUZZYNAV_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_fuzzynav_bench_config}}")

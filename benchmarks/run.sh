@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Builds fuzzynav_bench in Release (its own build directory), runs it, and
+# writes benchmarks/RESULTS.md. Not part of scripts/test.sh: timings are
+# measured, never asserted.
+#
+#   benchmarks/run.sh                 build/bench, 5 repetitions (interleaved)
+#   benchmarks/run.sh --quick         1 repetition, short runs (a smoke test)
+#   benchmarks/run.sh --build DIR     another build directory
+#   benchmarks/run.sh --report-only   rewrite RESULTS.md from the last run's JSON
+#                                     (after editing analysis.md or report.py)
+#
+# Needs Google Benchmark (libbenchmark-dev) and fuzzylite 6 (libfuzzylite-dev).
+# FUZZYNAV_JOBS sets the build parallelism (default 2). Run it on a quiet
+# machine: RESULTS.md records the load average before and after.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source_dir="$(cd "$here/.." && pwd)"
+build_dir="$source_dir/build/bench"
+reps=5
+min_time=0.3
+report_only=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) reps=1; min_time=0.05 ;;
+    --build) build_dir="$2"; shift ;;
+    --report-only) report_only=1 ;;
+    -h|--help)
+      sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      exit 0 ;;
+    *)
+      echo "run.sh: unknown argument '$1'" \
+           "(usage: benchmarks/run.sh [--quick] [--build DIR] [--report-only])" >&2
+      exit 2 ;;
+  esac
+  shift
+done
+
+out="$build_dir/results"
+if [ "$report_only" = 0 ]; then
+  if ! grep -q 'add_subdirectory(benchmarks)' "$source_dir/CMakeLists.txt"; then
+    echo "run.sh: $source_dir/CMakeLists.txt does not add benchmarks/ (it needs" \
+         "option(FUZZYNAV_BUILD_BENCHMARKS ...) and add_subdirectory(benchmarks))" >&2
+    exit 1
+  fi
+  cmake -S "$source_dir" -B "$build_dir" -G Ninja \
+    -DCMAKE_BUILD_TYPE=Release \
+    -DFUZZYNAV_WERROR=ON \
+    -DFUZZYNAV_BUILD_BENCHMARKS=ON \
+    -DFUZZYNAV_BUILD_TESTS=OFF \
+    -DFUZZYNAV_BUILD_TOOLS=OFF \
+    -DFUZZYNAV_BUILD_EXAMPLES=OFF \
+    -DFUZZYNAV_INSTALL=OFF >/dev/null
+  cmake --build "$build_dir" --target fuzzynav_bench -j"${FUZZYNAV_JOBS:-2}"
+
+  bin="$build_dir/benchmarks/fuzzynav_bench"
+  mkdir -p "$out"
+
+  load1() { cut -d' ' -f1 /proc/loadavg; }
+  load_before="$(load1)"
+  date_utc="$(date -u '+%Y-%m-%d %H:%M UTC')"
+  "$bin" \
+    --accuracy_out="$out/accuracy.json" \
+    --benchmark_repetitions="$reps" \
+    --benchmark_report_aggregates_only=true \
+    --benchmark_enable_random_interleaving=true \
+    --benchmark_min_time="$min_time" \
+    --benchmark_out="$out/bench.json" \
+    --benchmark_out_format=json
+  load_after="$(load1)"
+
+  cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -n1)"
+  bench_version="$(dpkg-query -W -f='${Version}' libbenchmark-dev 2>/dev/null || echo unknown)"
+  python3 - "$out/machine.json" <<EOF
+import json, sys
+json.dump({"date": "$date_utc", "cpu": "$cpu", "cores": $(nproc),
+           "load_before": "$load_before", "load_after": "$load_after",
+           "benchmark": "$bench_version", "min_time": "$min_time",
+           "notes": "$here/analysis.md"}, open(sys.argv[1], "w"))
+EOF
+fi
+python3 "$here/report.py" "$out/bench.json" "$out/accuracy.json" "$out/machine.json" \
+  >"$here/RESULTS.md.tmp"
+mv "$here/RESULTS.md.tmp" "$here/RESULTS.md"
+echo "run.sh: wrote $here/RESULTS.md"
