@@ -37,18 +37,12 @@ struct Run {
   std::vector<uav::Vec2> path;  ///< X*(t) at k_path_points instants over the path's duration
 };
 
-constexpr int k_path_points = 400;
+constexpr std::size_t k_path_points = 400;
 
 Run run_scenario(const uav::ScenarioSpec& spec, const std::optional<uav::Avoider>& avoider) {
   py::gil_scoped_release release;
   uav::Simulation sim = avoider ? uav::Simulation(spec, *avoider) : uav::Simulation(spec);
-  Run run{sim.spec(), sim.run(), {}};
-  const uav::Path& path = sim.path();
-  run.path.reserve(k_path_points);
-  for (int i = 0; i < k_path_points; ++i) {
-    run.path.push_back(path.sample(path.duration() * i / (k_path_points - 1)).position);
-  }
-  return run;
+  return Run{sim.spec(), sim.run(), sim.path().trace(k_path_points)};
 }
 
 template <typename F>

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <uav/error.hpp>
 #include <uav/path.hpp>
 
@@ -186,3 +188,14 @@ TEST(PathSpec, RejectsBadInputWithLocatedMessages) {
 }
 
 }  // namespace
+
+TEST(PathTrace, EvenlySpacedTimesFromStartToEnd) {
+  // 100 ft at 10 ft/s: samples at t = 0, 5, 10 s are x = 0, 50, 100.
+  const uav::Path line = uav::Path::line({0, 0}, {100, 0}, 10.0);
+  const std::vector<uav::Vec2> points = line.trace(3);
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0], uav::Vec2(0, 0));
+  EXPECT_EQ(points[1], uav::Vec2(50, 0));
+  EXPECT_EQ(points[2], uav::Vec2(100, 0));
+  EXPECT_EQ(line.trace(1).size(), 2u);  // at least both ends
+}

@@ -1,5 +1,6 @@
 #include <uav/path.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -151,6 +152,17 @@ Path Path::from_spec(const PathSpec& spec) {
       return arc(spec.points[0], spec.radius, spec.start_angle, spec.sweep, spec.speed);
   }
   detail::fail("PathSpec.kind", "unknown kind", static_cast<double>(spec.kind));
+}
+
+std::vector<Vec2> Path::trace(std::size_t count) const {
+  count = std::max<std::size_t>(count, 2);
+  std::vector<Vec2> out;
+  out.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    out.push_back(
+        sample(duration() * static_cast<double>(i) / static_cast<double>(count - 1)).position);
+  }
+  return out;
 }
 
 PathSample Path::sample(double t) const noexcept {

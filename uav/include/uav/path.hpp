@@ -80,6 +80,8 @@ class Path {
 
   /// X*(t), X*'(t), X*''(t).
   [[nodiscard]] PathSample sample(double t) const noexcept;
+  /// `count` (>= 2) positions X*(t) at evenly spaced times from 0 to duration(), for drawing.
+  [[nodiscard]] std::vector<Vec2> trace(std::size_t count) const;
   /// Nearest point of the geometric path to `p` (first piece wins ties).
   [[nodiscard]] PathProjection project(const Vec2& p) const noexcept;
   /// Total duration length() / speed(), s.
