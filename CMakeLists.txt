@@ -15,6 +15,11 @@ option(FUZZYNAV_BUILD_EXAMPLES "Build the C++ examples" ${FUZZYNAV_MASTER_PROJEC
 option(FUZZYNAV_INSTALL "Generate the install target" ${FUZZYNAV_MASTER_PROJECT})
 option(FUZZYNAV_WERROR "Treat warnings as errors" OFF)
 option(FUZZYNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FUZZYNAV_TSAN "Build with ThreadSanitizer (the tests that share engines across threads)" OFF)
+option(FUZZYNAV_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
+if(FUZZYNAV_SANITIZE AND FUZZYNAV_TSAN)
+  message(FATAL_ERROR "FUZZYNAV_SANITIZE and FUZZYNAV_TSAN cannot be combined")
+endif()
 option(FUZZYNAV_BUILD_BENCHMARKS
        "Build the benchmarks against fuzzylite (needs Google Benchmark and libfuzzylite-dev)" OFF)
 
@@ -25,7 +30,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG QUIET)
-if(Python3_FOUND AND pybind11_FOUND AND NOT FUZZYNAV_SANITIZE)
+if(Python3_FOUND AND pybind11_FOUND AND NOT FUZZYNAV_SANITIZE AND NOT FUZZYNAV_TSAN)
   set(fuzzynav_python_default ${FUZZYNAV_MASTER_PROJECT})
 else()
   set(fuzzynav_python_default OFF)
@@ -68,6 +73,10 @@ endif()
 
 if(FUZZYNAV_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+if(FUZZYNAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(FUZZYNAV_INSTALL)

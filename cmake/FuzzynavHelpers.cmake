@@ -23,6 +23,15 @@ function(fuzzynav_target_options target)
       target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     endif()
   endif()
+  if(FUZZYNAV_TSAN)
+    target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer)
+    target_link_options(${target} PUBLIC -fsanitize=thread)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC 12 warns that TSan does not instrument atomic_thread_fence
+      # (std::shared_ptr's control block); not a finding in this code.
+      target_compile_options(${target} PRIVATE -Wno-tsan)
+    endif()
+  endif()
 endfunction()
 
 # fuzzynav_add_test(NAME SOURCES... [LIBS libs...]): a GoogleTest executable run by ctest.

@@ -4,6 +4,8 @@
 #
 #   scripts/test.sh              the `release` preset (build/release)
 #   scripts/test.sh --sanitize   the `asan` preset: AddressSanitizer + UBSan (build/asan)
+#   scripts/test.sh --tsan       the `tsan` preset: ThreadSanitizer on the tests that share
+#                                one Engine across threads and the batch (build/tsan)
 #
 # FUZZYNAV_JOBS sets the build and test parallelism (default 2).
 set -euo pipefail
@@ -14,11 +16,12 @@ preset=release
 for arg in "$@"; do
   case "$arg" in
     --sanitize) preset=asan ;;
+    --tsan) preset=tsan ;;
     -h|--help)
-      sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0 ;;
     *)
-      echo "test.sh: unknown argument '$arg' (usage: scripts/test.sh [--sanitize])" >&2
+      echo "test.sh: unknown argument '$arg' (usage: scripts/test.sh [--sanitize | --tsan])" >&2
       exit 2 ;;
   esac
 done

@@ -1,6 +1,8 @@
 #include <fuzzy/engine.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -173,6 +175,22 @@ void compile(Engine::Impl& im) {
     }
     im.max_stack = std::max(im.max_stack, depth);
     cr.op_end = u32(im.ops.size());
+    {
+      // A flat rule folds its memberships and stops at the first zero (see strength()).
+      // That needs T(0, m) = 0, true of every t-norm for m in [0, 1]; constant, linear
+      // and function terms (m may exceed 1, or be NaN) are left to the stack machine.
+      auto plain = [&](const detail::RuleOp& op) {
+        return op.code == detail::RuleOp::proposition && op.hedge_count == 0 &&
+               op.membership != detail::k_any && op.membership != detail::k_disabled &&
+               !is_takagi_sugeno(im.input_terms[op.membership].shape);
+      };
+      bool flat = cr.op_end > cr.op_begin && plain(im.ops[cr.op_begin]);
+      for (std::uint32_t i = cr.op_begin + 1; flat && i < cr.op_end; i += 2) {
+        flat = i + 1 < cr.op_end && plain(im.ops[i]) &&
+               im.ops[i + 1].code == detail::RuleOp::conjunction;
+      }
+      cr.flat = flat;
+    }
     std::sort(used.begin(), used.end());
     used.erase(std::unique(used.begin(), used.end()), used.end());
     cr.input_begin = u32(im.rule_inputs.size());
@@ -253,6 +271,32 @@ std::byte* align64(std::byte* p) {
   const auto v = reinterpret_cast<std::uintptr_t>(p);
   return p + ((64 - v % 64) % 64);
 }
+
+/// One thread's buffers for evaluate_batch: the scratch (on its stack when it
+/// fits, as evaluate() does) and a row of inputs and outputs. Not movable: the
+/// scratch points into it.
+struct BatchRows {
+  explicit BatchRows(const Engine::Impl& im)
+      : ni(im.inputs.size()),
+        no(im.outputs.size()),
+        in_big(ni > k_row ? ni : 0),
+        out_big(no > k_row ? no : 0),
+        in(ni > k_row ? in_big.data() : in_small),
+        out(no > k_row ? out_big.data() : out_small),
+        scratch(im.carve(im.scratch_bytes <= k_stack_scratch ? stack
+                                                             : thread_scratch(im.scratch_bytes))) {}
+  BatchRows(const BatchRows&) = delete;
+  BatchRows& operator=(const BatchRows&) = delete;
+
+  static constexpr std::size_t k_row = 64;
+  std::size_t ni, no;
+  std::vector<double> in_big, out_big;
+  double in_small[k_row], out_small[k_row];
+  double* in;
+  double* out;
+  alignas(64) std::byte stack[k_stack_scratch];
+  detail::Scratch scratch;
+};
 
 }  // namespace
 
@@ -485,7 +529,19 @@ void trigger(const Engine::Impl& im, std::size_t r, double a, Scratch& s) noexce
 
 double strength(const Engine::Impl& im, std::size_t r, bool any_nan, const Scratch& s) noexcept {
   const CompiledRule& rule = im.rules[r];
-  double w = rule.weight * antecedent(im, rule, im.blocks[rule.block], s);
+  double a;
+  if (rule.flat) {
+    // T(0, x) = 0 for every t-norm: stop at the first zero membership.
+    const RuleOp* ops = im.ops.data();
+    const TNorm conj = im.blocks[rule.block].conjunction;
+    a = s.memberships[ops[rule.op_begin].membership];
+    for (std::uint32_t i = rule.op_begin + 1; i < rule.op_end && a != 0.0; i += 2) {
+      a = detail::tnorm(conj, a, s.memberships[ops[i].membership]);
+    }
+  } else {
+    a = antecedent(im, rule, im.blocks[rule.block], s);
+  }
+  double w = rule.weight * a;
   if (any_nan) {
     for (std::uint32_t k = rule.input_begin; k < rule.input_end; ++k) {
       if (std::isnan(s.values[im.rule_inputs[k]])) w = 0.0;
@@ -666,56 +722,60 @@ void Engine::evaluate_batch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
                 std::to_string(outputs.cols()));
   }
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  constexpr std::size_t k_max_threads = 256;
-  const std::size_t n_threads =
-      std::min<std::size_t>({threads, std::max<std::size_t>(n, 1), k_max_threads});
-  auto work = [&](std::size_t lo, std::size_t hi) {
-    double in[64];
-    double out[64];
-    std::vector<double> in_big, out_big;
-    double* pin = in;
-    double* pout = out;
-    if (input_count() > 64) {
-      in_big.resize(input_count());
-      pin = in_big.data();
-    }
-    if (output_count() > 64) {
-      out_big.resize(output_count());
-      pout = out_big.data();
-    }
+  if (n == 0) return;
+  const Impl& im = *impl_;
+
+  // Rows are handed out in blocks from a shared counter: a thread that is
+  // preempted holds up at most one block, not a fixed share of the call.
+  std::atomic<std::size_t> next{0};
+  const std::size_t block = std::clamp<std::size_t>(n / (8 * std::size_t{threads}), 16, 1024);
+  auto rows = [&](BatchRows& w, std::size_t lo, std::size_t hi) {
     for (std::size_t r = lo; r < hi; ++r) {
       const auto row = static_cast<Eigen::Index>(r);
-      for (std::size_t c = 0; c < input_count(); ++c) {
-        pin[c] = inputs(row, static_cast<Eigen::Index>(c));
-      }
-      evaluate(std::span<const double>(pin, input_count()),
-               std::span<double>(pout, output_count()));
-      for (std::size_t c = 0; c < output_count(); ++c) {
-        outputs(row, static_cast<Eigen::Index>(c)) = pout[c];
-      }
+      for (std::size_t c = 0; c < w.ni; ++c) w.in[c] = inputs(row, static_cast<Eigen::Index>(c));
+      detail::run(im, w.in, w.out, w.scratch);
+      for (std::size_t c = 0; c < w.no; ++c) outputs(row, static_cast<Eigen::Index>(c)) = w.out[c];
     }
   };
-  if (n_threads <= 1) {
-    work(0, n);
-    return;
+  auto drain = [&](BatchRows& w) {
+    for (;;) {
+      const std::size_t lo = next.fetch_add(block, std::memory_order_relaxed);
+      if (lo >= n) return;
+      rows(w, lo, std::min(n, lo + block));
+    }
+  };
+
+  BatchRows mine(im);
+  constexpr std::size_t k_max_threads = 256;
+  std::size_t extra = std::min<std::size_t>({threads, n, k_max_threads}) - 1;
+  if (extra != 0) {
+    // Starting a thread costs tens of microseconds: the caller times a first
+    // block itself and starts one helper per k_min_thread_work of the
+    // estimated remaining work, so a short call stays on the calling thread.
+    constexpr auto k_min_thread_work = std::chrono::microseconds(250);
+    const std::size_t probe = std::min(n, block);
+    next.store(probe, std::memory_order_relaxed);
+    const auto t0 = std::chrono::steady_clock::now();
+    rows(mine, 0, probe);
+    const auto per_row = (std::chrono::steady_clock::now() - t0) / static_cast<double>(probe);
+    const double helpers = per_row * static_cast<double>(n - probe) / k_min_thread_work;
+    extra = std::min(extra, static_cast<std::size_t>(std::max(helpers, 0.0)));
   }
   std::vector<std::thread> pool;
-  pool.reserve(n_threads - 1);
-  const std::size_t chunk = (n + n_threads - 1) / n_threads;
-  std::size_t started = 1;
-  try {
-    for (; started < n_threads; ++started) {
-      const std::size_t lo = std::min(n, started * chunk), hi = std::min(n, lo + chunk);
-      pool.emplace_back(work, lo, hi);
+  if (extra != 0) {
+    pool.reserve(extra);
+    try {
+      for (std::size_t t = 0; t < extra; ++t) {
+        pool.emplace_back([&] {
+          BatchRows w(im);
+          drain(w);
+        });
+      }
+    } catch (const std::system_error&) {
+      // The system refused a thread: the threads already started and this one share the rows.
     }
-  } catch (const std::system_error&) {
-    // The system refused a thread: this thread takes the remaining chunks.
   }
-  work(0, std::min(n, chunk));
-  for (std::size_t t = started; t < n_threads; ++t) {
-    const std::size_t lo = std::min(n, t * chunk), hi = std::min(n, lo + chunk);
-    work(lo, hi);
-  }
+  drain(mine);
   for (std::thread& th : pool) th.join();
 }
 

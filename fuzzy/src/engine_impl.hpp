@@ -51,6 +51,10 @@ struct CompiledRule {
   std::uint32_t consequent_begin = 0, consequent_end = 0;
   std::uint32_t input_begin = 0, input_end = 0;  ///< inputs mentioned (Impl::rule_inputs)
   double weight = 1.0;
+  /// The antecedent is `p0 p1 and p2 and ...` over plain input propositions
+  /// (no hedges, no `any`, no disabled input, no output): strength() folds
+  /// the memberships directly instead of running the stack machine.
+  bool flat = false;
 };
 
 struct CompiledBlock {

@@ -63,6 +63,8 @@ void sweep_piecewise_linear(const Engine::Impl& im, std::size_t o, std::span<con
       while (c + 2 < e && v[c + 1].x <= xl) ++c;
       s.cursors[j] = c;
       const Vertex a = v[c], b = v[c + 1];
+      // Outside the term's support: nothing on this interval (as below, cheaper).
+      if (a.y <= 0.0 && b.y <= 0.0) continue;
       double l = a.y, r = b.y;
       if (b.x > a.x) {
         const double slope = (b.y - a.y) / (b.x - a.x);

@@ -271,6 +271,30 @@ TEST(Threads, LargeEngineSharedAcrossThreads) {
   EXPECT_TRUE(one == four);
 }
 
+// evaluate_batch starts a helper thread only for each 250 us of estimated
+// work: a short call runs on the calling thread alone (and so allocates
+// nothing: starting a std::thread allocates its state), a long one spreads out.
+TEST(Batch, ShortCallStaysOnTheCallingThread) {
+  const fuzzy::Engine e(mixed_spec());
+  const Eigen::MatrixXd in = random_inputs(12, 2, -5, 35);
+  Eigen::MatrixXd out(12, 3);
+  e.evaluate_batch(in, out, 4);  // warms this thread's buffers
+  const long n = allocations_during([&] { e.evaluate_batch(in, out, 4); });
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(out == e.evaluate_batch(in, 1));
+}
+
+TEST(Batch, LongCallStartsHelperThreadsWithTheSameResults) {
+  // About 6561 rules per row: hundreds of microseconds for 300 rows at any speed.
+  const fuzzy::Engine e(large_spec());
+  const Eigen::MatrixXd in = random_inputs(300, 4, 0, 1);
+  Eigen::MatrixXd serial(300, 1), two(300, 1);
+  e.evaluate_batch(in, serial, 1);
+  const long n = allocations_during([&] { e.evaluate_batch(in, two, 2); });
+  EXPECT_GT(n, 0);  // a std::thread was started
+  EXPECT_TRUE(two == serial);
+}
+
 TEST(Hostile, NaNInfAndOutOfRangeInputsNeverCrash) {
   const fuzzy::Engine e(mixed_spec());
   const double inf = std::numeric_limits<double>::infinity();

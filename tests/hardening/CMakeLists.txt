@@ -1,0 +1,1 @@
+# Regression inputs of the fuzzers and the hostile-size tests (issue #7).
