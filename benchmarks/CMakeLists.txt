@@ -41,3 +41,12 @@ target_compile_definitions(fuzzynav_bench PRIVATE
   FUZZYNAV_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   FUZZYNAV_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   FUZZYNAV_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_fuzzynav_bench_config}}")
+
+# The C++ side of the Python-vs-C++ batch comparison (python_vs_cpp.py, run by run.sh when the
+# Python package is built): run.sh reads where the package is from python_dir.txt.
+if(TARGET fuzzynav_python)
+  add_executable(fuzzynav_bench_python_batch python_batch.cpp)
+  fuzzynav_target_options(fuzzynav_bench_python_batch)
+  target_link_libraries(fuzzynav_bench_python_batch PRIVATE fuzzynav::fuzzy)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/python_dir.txt" "${FUZZYNAV_PYTHON_DIR}")
+endif()

@@ -17,6 +17,7 @@ MAMDANI_ERROR = 1e-9
 TSK_SPEEDUP = 2.0
 BATCH_SPEEDUP = 1.7
 FIG9_CPU_S = 1.0
+PYTHON_RATIO = 1.3
 
 
 def load(path):
@@ -63,6 +64,7 @@ def verdict(ok):
 
 def main():
     bench, acc, machine = (load(p) for p in sys.argv[1:4])
+    python = load(sys.argv[4]) if len(sys.argv) > 4 and os.path.exists(sys.argv[4]) else None
     m = medians(bench)
     ctx = bench["context"]
     reps = max((b.get("repetitions", 1) for b in bench["benchmarks"]), default=1)
@@ -181,6 +183,19 @@ def main():
           f"{fmt_ns(cpu)} | {fmt_ns(cpu / steps)} |")
     w("")
 
+    if python:
+        w("## Python")
+        w("")
+        w(f"`fuzzynav.Engine.evaluate_batch` from Python against `Engine::evaluate_batch` in C++ "
+          f"(`python_vs_cpp.py`, `python_batch.cpp`): {python['rows']:,} rows of "
+          f"{os.path.basename(python['rulebase'])}, one thread, best of {python['repeats']} "
+          f"alternating runs, both sides' checksums equal.")
+        w("")
+        w("| side | seconds | Python / C++ |")
+        w("|---|---:|---:|")
+        w(f"| C++ | {python['cpp_s']:.3f} | |")
+        w(f"| Python | {python['python_s']:.3f} | {python['ratio']:.2f}× |")
+        w("")
     w("## Targets (issue #6)")
     w("")
     w("| target | measured | |")
@@ -202,6 +217,9 @@ def main():
     allocs = max((s["allocs"] for s in summary), default=0)
     w(f"| zero heap allocations per evaluation | max {allocs:g} over every engine and variant "
       f"| {verdict(allocs == 0)} |")
+    if python:
+        w(f"| Python batch ≤ {PYTHON_RATIO:g}× C++ (issue #4) | {python['ratio']:.2f}× | "
+          f"{verdict(python['ratio'] <= PYTHON_RATIO)} |")
     if fig9_cpu is not None:
         w(f"| Figure-9 set < {FIG9_CPU_S:g} s CPU | {fig9_cpu * 1e3:.1f} ms | "
           f"{verdict(fig9_cpu < FIG9_CPU_S)} |")

@@ -52,6 +52,12 @@ if [ "$report_only" = 0 ]; then
     -DFUZZYNAV_BUILD_EXAMPLES=OFF \
     -DFUZZYNAV_INSTALL=OFF >/dev/null
   cmake --build "$build_dir" --target fuzzynav_bench -j"${FUZZYNAV_JOBS:-2}"
+  # The Python-vs-C++ batch comparison, when the Python package can be built.
+  python_dir_file="$build_dir/benchmarks/python_dir.txt"
+  if [ -f "$python_dir_file" ]; then
+    cmake --build "$build_dir" --target fuzzynav_python fuzzynav_bench_python_batch \
+      -j"${FUZZYNAV_JOBS:-2}"
+  fi
 
   bin="$build_dir/benchmarks/fuzzynav_bench"
   mkdir -p "$out"
@@ -67,6 +73,12 @@ if [ "$report_only" = 0 ]; then
     --benchmark_min_time="$min_time" \
     --benchmark_out="$out/bench.json" \
     --benchmark_out_format=json
+  rm -f "$out/python.json"
+  if [ -f "$python_dir_file" ]; then
+    /usr/bin/python3 "$here/python_vs_cpp.py" "$(cat "$python_dir_file")" \
+      "$build_dir/benchmarks/fuzzynav_bench_python_batch" "$source_dir/rules/tipper.json" \
+      "$out/python.json"
+  fi
   load_after="$(load1)"
 
   cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -n1)"
@@ -80,6 +92,6 @@ json.dump({"date": "$date_utc", "cpu": "$cpu", "cores": $(nproc),
 EOF
 fi
 python3 "$here/report.py" "$out/bench.json" "$out/accuracy.json" "$out/machine.json" \
-  >"$here/RESULTS.md.tmp"
+  "$out/python.json" >"$here/RESULTS.md.tmp"
 mv "$here/RESULTS.md.tmp" "$here/RESULTS.md"
 echo "run.sh: wrote $here/RESULTS.md"

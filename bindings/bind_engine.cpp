@@ -61,13 +61,22 @@ std::vector<std::string> output_names(const fuzzy::Engine& e) {
   return out;
 }
 
-std::size_t checked_input(const fuzzy::Engine& e, const std::string& name, const char* where) {
-  const std::optional<std::size_t> i = e.input_index(name);
-  if (!i) {
-    throw fuzzy::Error(std::string(where) + ": unknown input '" + name +
-                       "' (inputs: " + join_names(input_names(e)) + ")");
+/// NamedInputs::claim, with the method's name in front of the error.
+std::size_t claim(fuzzy::NamedInputs& named, const std::string& name, const char* where) {
+  try {
+    return named.claim(name);
+  } catch (const fuzzy::Error& err) {
+    throw fuzzy::Error(std::string(where) + ": " + err.what());
   }
-  return *i;
+}
+
+/// NamedInputs::require_all, with the method's name in front of the error.
+void require_all(const fuzzy::NamedInputs& named, const char* where) {
+  try {
+    named.require_all();
+  } catch (const fuzzy::Error& err) {
+    throw fuzzy::Error(std::string(where) + ": " + err.what());
+  }
 }
 
 /// One sample from a dict {name: value} and/or keyword arguments, or a sequence in input order.
@@ -87,28 +96,15 @@ std::vector<double> sample_of(const fuzzy::Engine& e, const py::object& inputs,
     return values;
   }
   std::vector<double> values(k);
-  std::vector<bool> seen(k, false);
+  fuzzy::NamedInputs named(e);
   const auto take = [&](const py::dict& d) {
     for (const auto& [key, value] : d) {
-      const std::size_t i = checked_input(e, key.cast<std::string>(), where);
-      if (seen[i]) {
-        throw fuzzy::Error(std::string(where) + ": input '" + key.cast<std::string>() +
-                           "' given twice");
-      }
-      seen[i] = true;
-      values[i] = value.cast<double>();
+      values[claim(named, key.cast<std::string>(), where)] = value.cast<double>();
     }
   };
   if (!inputs.is_none()) take(inputs.cast<py::dict>());
   take(kwargs);
-  std::vector<std::string> missing;
-  for (std::size_t i = 0; i < k; ++i) {
-    if (!seen[i]) missing.push_back(e.spec().inputs[i].name);
-  }
-  if (!missing.empty()) {
-    throw fuzzy::Error(std::string(where) + ": missing input" + (missing.size() > 1 ? "s " : " ") +
-                       join_names(missing));
-  }
+  require_all(named, where);
   return values;
 }
 
@@ -138,11 +134,11 @@ py::object evaluate_batch(const fuzzy::Engine& e, const py::object& inputs, unsi
   if (py::isinstance<py::dict>(inputs)) {
     const py::dict d = inputs.cast<py::dict>();
     std::vector<FArray> columns(static_cast<std::size_t>(k));
-    std::vector<bool> seen(static_cast<std::size_t>(k), false);
+    fuzzy::NamedInputs named(e);
     py::ssize_t n = -1;
     for (const auto& [key, value] : d) {
       const std::string name = key.cast<std::string>();
-      const std::size_t i = checked_input(e, name, "evaluate_batch");
+      const std::size_t i = claim(named, name, "evaluate_batch");
       FArray column = FArray::ensure(value);
       if (!column || column.ndim() != 1) {
         throw fuzzy::Error("evaluate_batch: input '" + name + "' must be a 1-D array of numbers");
@@ -153,17 +149,9 @@ py::object evaluate_batch(const fuzzy::Engine& e, const py::object& inputs, unsi
                            std::to_string(n));
       }
       n = column.shape(0);
-      seen[i] = true;
       columns[i] = std::move(column);
     }
-    std::vector<std::string> missing;
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      if (!seen[i]) missing.push_back(e.spec().inputs[i].name);
-    }
-    if (!missing.empty()) {
-      throw fuzzy::Error(std::string("evaluate_batch: missing input") +
-                         (missing.size() > 1 ? "s " : " ") + join_names(missing));
-    }
+    require_all(named, "evaluate_batch");
     Eigen::MatrixXd in(n < 0 ? 0 : n, k);
     for (Eigen::Index i = 0; i < k; ++i) {
       in.col(i) =

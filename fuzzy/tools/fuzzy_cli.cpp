@@ -283,39 +283,33 @@ std::vector<std::string> input_names(const fuzzy::Engine& engine) {
   return names;
 }
 
+/// One `name=value` argument: the input's index (claimed in `named`) and the value.
+std::pair<std::size_t, double> parse_assignment(fuzzy::NamedInputs& named, const std::string& arg) {
+  const std::size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("malformed argument '" + arg + "': expected name=value");
+  }
+  const std::string name = arg.substr(0, eq);
+  const std::string text = arg.substr(eq + 1);
+  const std::size_t index = named.claim(name);
+  const std::optional<double> value = parse_number(text);
+  if (!value) {
+    throw InputError("input '" + name + "': not a number: '" + text +
+                     "' (expected a decimal number, nan, inf or -inf)");
+  }
+  return {index, *value};
+}
+
 /// Reads `name=value` arguments into a sample in the engine's input order.
 std::vector<double> parse_assignments(const fuzzy::Engine& engine,
                                       const std::vector<std::string>& args) {
-  const std::size_t n = engine.input_count();
-  std::vector<double> values(n, 0.0);
-  std::vector<bool> given(n, false);
+  std::vector<double> values(engine.input_count(), 0.0);
+  fuzzy::NamedInputs named(engine);
   for (const std::string& arg : args) {
-    const std::size_t eq = arg.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError("malformed argument '" + arg + "': expected name=value");
-    }
-    const std::string name = arg.substr(0, eq);
-    const std::string text = arg.substr(eq + 1);
-    const std::optional<std::size_t> index = engine.input_index(name);
-    if (!index || *index >= n) {
-      throw InputError("unknown input '" + name + "' (inputs: " + join(input_names(engine), ", ") +
-                       ")");
-    }
-    if (given[*index]) throw InputError("input '" + name + "' given more than once");
-    const std::optional<double> value = parse_number(text);
-    if (!value) {
-      throw InputError("input '" + name + "': not a number: '" + text +
-                       "' (expected a decimal number, nan, inf or -inf)");
-    }
-    values[*index] = *value;
-    given[*index] = true;
+    const auto [index, value] = parse_assignment(named, arg);
+    values[index] = value;
   }
-  std::vector<std::string> missing;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!given[i]) missing.push_back(engine.spec().inputs[i].name);
-  }
-  if (missing.size() == 1) throw InputError("missing input " + quoted_list(missing));
-  if (!missing.empty()) throw InputError("missing inputs " + quoted_list(missing));
+  named.require_all();
   return values;
 }
 
@@ -597,29 +591,21 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
   const std::string where_header = "stdin:" + std::to_string(line_no) + ": ";
   // column[c] = the input index of CSV column c.
   std::vector<std::size_t> column(header.size());
-  std::vector<bool> seen(n_in, false);
   std::vector<std::string> unknown;
   for (std::size_t c = 0; c < header.size(); ++c) {
     const std::optional<std::size_t> index = engine.input_index(header[c]);
-    if (!index || *index >= n_in) {
-      unknown.push_back(header[c]);
-      continue;
-    }
-    if (seen[*index]) throw InputError(where_header + "column '" + header[c] + "' given twice");
-    seen[*index] = true;
-    column[c] = *index;
+    if (!index || *index >= n_in) unknown.push_back(header[c]);
   }
   if (!unknown.empty()) {
     throw InputError(where_header + (unknown.size() == 1 ? "unknown column " : "unknown columns ") +
                      quoted_list(unknown) + " (inputs: " + join(input_names(engine), ", ") + ")");
   }
-  std::vector<std::string> missing;
-  for (std::size_t i = 0; i < n_in; ++i) {
-    if (!seen[i]) missing.push_back(engine.spec().inputs[i].name);
-  }
-  if (!missing.empty()) {
-    throw InputError(where_header + (missing.size() == 1 ? "missing input " : "missing inputs ") +
-                     quoted_list(missing));
+  try {
+    fuzzy::NamedInputs named(engine);
+    for (std::size_t c = 0; c < header.size(); ++c) column[c] = named.claim(header[c]);
+    named.require_all();
+  } catch (const fuzzy::Error& e) {
+    throw InputError(where_header + e.what());
   }
 
   std::vector<double> values;  // row-major, input order
@@ -1146,33 +1132,15 @@ int run_surface(const std::vector<std::string>& args) {
   // The fixed inputs: given as name=value, or the midpoint of their range.
   const std::size_t n_in = engine.input_count();
   std::vector<double> fixed(n_in);
-  std::vector<bool> given(n_in, false);
   for (std::size_t i = 0; i < n_in; ++i) fixed[i] = 0.5 * (spec.inputs[i].min + spec.inputs[i].max);
+  fuzzy::NamedInputs named(engine);
   for (auto it = a.positional.begin() + 1; it != a.positional.end(); ++it) {
-    const std::string& arg = *it;
-    const std::size_t eq = arg.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError("malformed argument '" + arg + "': expected name=value");
+    const auto [index, value] = parse_assignment(named, *it);
+    if (index == xi || index == yi) {
+      throw InputError("input '" + spec.inputs[index].name + "' is the " +
+                       (index == xi ? "--x" : "--y") + " axis: it cannot be fixed");
     }
-    const std::string name = arg.substr(0, eq);
-    const std::string text = arg.substr(eq + 1);
-    const std::optional<std::size_t> index = engine.input_index(name);
-    if (!index || *index >= n_in) {
-      throw InputError("unknown input '" + name + "' (inputs: " + join(input_names(engine), ", ") +
-                       ")");
-    }
-    if (*index == xi || *index == yi) {
-      throw InputError("input '" + name + "' is the " + (*index == xi ? "--x" : "--y") +
-                       " axis: it cannot be fixed");
-    }
-    if (given[*index]) throw InputError("input '" + name + "' given more than once");
-    const std::optional<double> value = parse_number(text);
-    if (!value) {
-      throw InputError("input '" + name + "': not a number: '" + text +
-                       "' (expected a decimal number, nan, inf or -inf)");
-    }
-    fixed[*index] = *value;
-    given[*index] = true;
+    fixed[index] = value;
   }
 
   const fuzzy::InputVariable& xv = spec.inputs[xi];

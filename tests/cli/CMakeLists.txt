@@ -185,6 +185,9 @@ fuzzynav_cli_test(csv_extra_column ARGS eval "${data}/linear.json" --csv
 fuzzynav_cli_test(csv_missing_column ARGS eval "${data}/linear.json" --csv
                   STDIN "${data}/missing_column.csv" EXIT 1 STDOUT_EMPTY
                   STDERR_REGEX "stdin:1: missing input 'y'")
+fuzzynav_cli_test(csv_duplicate_column ARGS eval "${data}/linear.json" --csv
+                  STDIN "${data}/duplicate_column.csv" EXIT 1 STDOUT_EMPTY
+                  STDERR_REGEX "stdin:1: input 'x' given more than once")
 fuzzynav_cli_test(csv_bad_number ARGS eval "${data}/linear.json" --csv
                   STDIN "${data}/bad_number.csv" EXIT 1 STDOUT_EMPTY
                   STDERR_REGEX "stdin:3: column 'x': not a number: 'abc'")

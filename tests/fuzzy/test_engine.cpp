@@ -307,6 +307,36 @@ TEST(Engine, RuleTablesExpandToRules) {
   EXPECT_EQ(e.explain(std::vector<double>{2, 6}).rules.size(), 3u);
 }
 
+TEST(NamedInputs, MapsNamesToIndicesAndReportsEveryMistake) {
+  EngineSpec s = ramp_inputs();
+  s.inputs.push_back(input("y", 0, 1, {term("mid", Shape::triangle, {0, 0.5, 1})}));
+  s.inputs.push_back(input("z", 0, 1, {term("mid", Shape::triangle, {0, 0.5, 1})}));
+  s.outputs.push_back(
+      output("out", 0, 10, Defuzzifier::centroid, {term("s", Shape::triangle, {0, 0, 10})}));
+  s.rule_blocks.push_back(block({"if x is low then out is s"}));
+  const Engine e(s);
+  const auto message = [](const auto& f) {
+    try {
+      f();
+    } catch (const fuzzy::Error& err) {
+      return std::string(err.what());
+    }
+    return std::string("no error");
+  };
+  fuzzy::NamedInputs named(e);
+  EXPECT_EQ(named.claim("z"), 2u);
+  EXPECT_TRUE(named.given(2));
+  EXPECT_FALSE(named.given(0));
+  EXPECT_FALSE(named.given(7));
+  EXPECT_EQ(message([&] { named.claim("w"); }), "unknown input 'w' (inputs: x, y, z)");
+  EXPECT_EQ(message([&] { named.claim("z"); }), "input 'z' given more than once");
+  EXPECT_EQ(message([&] { named.require_all(); }), "missing inputs 'x', 'y'");
+  EXPECT_EQ(named.claim("x"), 0u);
+  EXPECT_EQ(message([&] { named.require_all(); }), "missing input 'y'");
+  EXPECT_EQ(named.claim("y"), 1u);
+  EXPECT_EQ(message([&] { named.require_all(); }), "no error");
+}
+
 TEST(Engine, BatchEqualsScalarAtAnyThreadCount) {
   EngineSpec s = ramp_inputs();
   s.outputs.push_back(

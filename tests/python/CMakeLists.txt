@@ -18,11 +18,6 @@ if(NOT python_test_modules EQUAL 0)
                       "(scripts/install-deps.sh installs them)")
 endif()
 
-# The C++ half of the batch benchmark (test_bench.py).
-add_executable(fuzzynav_bench_batch bench_batch.cpp)
-fuzzynav_target_options(fuzzynav_bench_batch)
-target_link_libraries(fuzzynav_bench_batch PRIVATE fuzzynav::fuzzy)
-
 set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(python_env
   "PYTHONPATH=${FUZZYNAV_PYTHON_DIR}"
@@ -31,8 +26,7 @@ set(python_env
   "FUZZYNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "FUZZYNAV_BINARY_DIR=${work}"
   "FUZZYNAV_CLI=$<TARGET_FILE:fuzzy_cli>"
-  "FUZZYNAV_UAV_SIM=$<TARGET_FILE:uav_sim>"
-  "FUZZYNAV_BENCH_BATCH=$<TARGET_FILE:fuzzynav_bench_batch>")
+  "FUZZYNAV_UAV_SIM=$<TARGET_FILE:uav_sim>")
 
 # fuzzynav_pytest(<name> <file> [<pytest args>...]): ctest case python.<name>.
 function(fuzzynav_pytest name file)
@@ -50,12 +44,11 @@ fuzzynav_pytest(threads test_threads.py)
 fuzzynav_pytest(memory test_memory.py)
 fuzzynav_pytest(uav test_uav.py)
 fuzzynav_pytest(plot test_plot.py)
-fuzzynav_pytest(bench test_bench.py)
 fuzzynav_pytest(notebook.quickstart test_notebooks.py -k quickstart)
 fuzzynav_pytest(notebook.uav_paper test_notebooks.py -k uav_paper)
 fuzzynav_pytest(pip_install test_pip_install.py)
-# The timing tests want the cores to themselves; the pip build compiles the whole library.
-set_tests_properties(python.threads python.bench PROPERTIES RUN_SERIAL TRUE)
+# The GIL-overlap test wants the cores to itself; the pip build compiles the whole library.
+set_tests_properties(python.threads PROPERTIES RUN_SERIAL TRUE)
 set_tests_properties(python.pip_install PROPERTIES TIMEOUT 1800 LABELS "python;install")
 set_tests_properties(python.notebook.quickstart python.notebook.uav_paper PROPERTIES
                      TIMEOUT 900 LABELS "python;notebook")

@@ -57,15 +57,17 @@ def test_rule_error_from_code():
 def test_unknown_names_in_bindings(tipper):
     with pytest.raises(fz.FuzzyError, match=r"^unknown shape 'blob' \(shapes: triangle, "):
         fz.Term("t", "blob", [0, 1])
-    with pytest.raises(fz.FuzzyError, match=r"^evaluate: missing input food$"):
+    with pytest.raises(fz.FuzzyError, match=r"^evaluate: missing input 'food'$"):
         tipper.evaluate(service=3)
     with pytest.raises(fz.FuzzyError, match=r"^evaluate: unknown input 'soup' \(inputs: service, food\)"):
         tipper.evaluate(service=3, food=2, soup=1)
+    with pytest.raises(fz.FuzzyError, match=r"^evaluate: input 'service' given more than once$"):
+        tipper.evaluate({"service": 1, "food": 2}, service=3)
     with pytest.raises(fz.FuzzyError, match=r"^evaluate: expected 2 inputs"):
         tipper.evaluate([1, 2, 3])
     with pytest.raises(fz.FuzzyError, match=r"^evaluate_batch: expected an array of shape \(n, 2\)"):
         tipper.evaluate_batch(np.zeros((4, 3)))
-    with pytest.raises(fz.FuzzyError, match=r"^evaluate_batch: missing input food$"):
+    with pytest.raises(fz.FuzzyError, match=r"^evaluate_batch: missing input 'food'$"):
         tipper.evaluate_batch({"service": [1.0]})
     with pytest.raises(fz.FuzzyError, match=r"has 2 values, the others 1"):
         tipper.evaluate_batch({"service": [1.0], "food": [1.0, 2.0]})

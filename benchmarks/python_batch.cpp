@@ -1,6 +1,6 @@
-// The C++ side of the Python batch benchmark (tests/python/test_bench.py): evaluates the same
-// rows as the Python test, times the best of `repeats` evaluate_batch calls, and prints
-// "seconds checksum" so that the test can check both sides computed the same numbers.
+// The C++ side of the Python batch benchmark (benchmarks/python_vs_cpp.py): evaluates the
+// same rows as the Python side, times the best of `repeats` evaluate_batch calls on one
+// thread, and prints "seconds checksum" so that both sides can be checked to agree.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,7 +14,7 @@
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: bench_batch RULEBASE ROWS REPEATS\n");
+    std::fprintf(stderr, "usage: fuzzynav_bench_python_batch RULEBASE ROWS REPEATS\n");
     return 2;
   }
   try {
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     std::printf("%.9f %.17g\n", best, out.sum());
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_batch: %s\n", e.what());
+    std::fprintf(stderr, "fuzzynav_bench_python_batch: %s\n", e.what());
     return 1;
   }
 }
