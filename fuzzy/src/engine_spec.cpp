@@ -32,6 +32,16 @@ using detail::ResolvedExpression;
 using detail::ResolvedProposition;
 using detail::ResolvedRule;
 
+/// The most rules a rulebase may have: written rules and non-empty table cells,
+/// over every block (docs/limits.md). A million-cell table would take seconds
+/// and most of a gigabyte to compile; 65536 (a 256 x 256 table) takes well under one.
+constexpr std::size_t k_max_rules = 65536;
+/// The largest magnitude of a range end or a term parameter (docs/limits.md).
+/// Squares and cubes of such numbers (a Gaussian's exponent, the exact
+/// centroid's moments) stay finite; at 1e154 and beyond they overflow, and an
+/// output would be infinite or NaN.
+constexpr double k_max_magnitude = 1e100;
+
 // Shortest text that reads back as the same double ("5", "0.1", "inf", "nan").
 std::string format_number(double value) {
   std::array<char, 32> buffer{};
@@ -184,6 +194,9 @@ class Validator {
     if (!is_finite(min) || !is_finite(max)) {
       fail(pointer, "range must be finite, got " + format_range(min, max));
     }
+    if (std::fabs(min) > k_max_magnitude || std::fabs(max) > k_max_magnitude) {
+      fail(pointer, "range ends must be within +-1e100, got " + format_range(min, max));
+    }
     if (!(min < max)) fail(pointer, "empty or inverted range " + format_range(min, max));
     if (!is_finite(max - min)) {
       fail(pointer, "range too wide: its width overflows, got " + format_range(min, max));
@@ -208,6 +221,11 @@ class Validator {
       }
       if (const auto problem = check_params(term.shape, term.params, spec_.inputs.size())) {
         fail(pointer + "/params", *problem);
+      }
+      for (const double p : term.params) {
+        if (std::fabs(p) > k_max_magnitude) {
+          fail(pointer + "/params", "parameters must be within +-1e100, got " + format_number(p));
+        }
       }
       if (!(term.height > 0.0 && term.height <= 1.0)) {
         fail(pointer + "/height", "height must be in (0, 1], got " + format_number(term.height));
@@ -307,6 +325,7 @@ class Validator {
                                        shape_list(is_monotonic) + "), got " +
                                        quote(to_string(v.terms[j].shape)));
           }
+          check_invertible(base, v, j);
         }
         return;
       case WeightedType::automatic:
@@ -329,6 +348,7 @@ class Validator {
     const auto other = static_cast<std::size_t>(first_other - v.terms.begin());
     for (std::size_t j = 0; j < v.terms.size(); ++j) {
       const Shape shape = v.terms[j].shape;
+      if (!is_takagi_sugeno(shape)) check_invertible(base, v, j);
       if (is_takagi_sugeno(shape)) {
         fail(shape_pointer(j),
              "defuzzifier " + quote(to_string(v.defuzzifier)) + " cannot mix a " +
@@ -336,6 +356,21 @@ class Validator {
                  shape_pointer(other) + " (" + quote(to_string(v.terms[other].shape)) +
                  "); use one kind, or set weighted_type");
       }
+    }
+  }
+
+  // Tsukamoto reads a term through its inverse. A sigmoid's divides by the
+  // slope: a slope of 0 (or one so small that the quotient overflows) would
+  // make the output infinite or NaN, so it is refused for Tsukamoto terms.
+  static void check_invertible(const std::string& base, const OutputVariable& v, std::size_t j) {
+    constexpr double k_min_tsukamoto_slope = 1e-100;
+    const Term& t = v.terms[j];
+    if (t.shape == Shape::sigmoid && t.params.size() >= 2 &&
+        !(std::fabs(t.params[1]) >= k_min_tsukamoto_slope)) {
+      fail(index_pointer(base, "terms", j) + "/params",
+           "a sigmoid read by Tsukamoto needs a slope of magnitude >= 1e-100 (its inverse "
+           "divides by the slope), got " +
+               format_number(t.params[1]));
     }
   }
 
@@ -567,15 +602,35 @@ class Validator {
     }
   }
 
-  void check_block(std::size_t b, std::vector<ResolvedRule>& rules) const {
+  void check_block(std::size_t b, std::vector<ResolvedRule>& rules) {
     const RuleBlock& block = spec_.rule_blocks[b];
     const std::string base = index_pointer("", "rule_blocks", b);
     check_activation(base, block.activation);
     for (std::size_t r = 0; r < block.rules.size(); ++r) {
+      count_rules(index_pointer(base, "rules", r), 1);
       rules.push_back(resolve_rule(b, index_pointer(base, "rules", r), block.rules[r]));
     }
     for (std::size_t t = 0; t < block.tables.size(); ++t) {
+      // Counted before the table is expanded into rules.
+      std::size_t cells = 0;
+      for (const std::vector<std::string>& row : block.tables[t].cells) {
+        cells += static_cast<std::size_t>(
+            std::count_if(row.begin(), row.end(), [](const std::string& c) { return !c.empty(); }));
+      }
+      count_rules(index_pointer(base, "tables", t), cells);
       check_table(b, index_pointer(base, "tables", t), block.tables[t], rules);
+    }
+  }
+
+  // Adds `n` rules to the count of the whole rulebase; `pointer` is where the
+  // limit is crossed.
+  void count_rules(const std::string& pointer, std::size_t n) {
+    rule_count_ += n;
+    if (rule_count_ > k_max_rules) {
+      fail(pointer, "more than " + std::to_string(k_max_rules) +
+                        " rules in the rulebase (written rules and table cells of every block; "
+                        "got at least " +
+                        std::to_string(rule_count_) + ")");
     }
   }
 
@@ -583,6 +638,7 @@ class Validator {
   std::unordered_map<std::string, VariableIndex> variables_;
   std::vector<TermIndex> input_terms_;
   std::vector<TermIndex> output_terms_;
+  std::size_t rule_count_ = 0;
 };
 
 // The names of the outputs a block's rules and tables assign to (rules that

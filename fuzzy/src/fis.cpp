@@ -529,13 +529,14 @@ class FisReader {
       }
     }
     if (any) return out.substr(0, out.size() - 1);
-    const auto index = static_cast<std::size_t>(whole);
-    if (index < 1 || index > terms.size()) {
+    // Compared as a double: 1e123, inf or nan must not reach the cast.
+    if (!(whole >= 1.0 && whole <= static_cast<double>(terms.size()))) {
       map_.fail(n,
                 "term index " + format_number(whole) + " out of range (1 to " +
                     std::to_string(terms.size()) + ")",
                 text);
     }
+    const auto index = static_cast<std::size_t>(whole);
     return out + terms[index - 1].name;
   }
 

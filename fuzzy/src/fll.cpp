@@ -63,6 +63,12 @@ class FllReader {
       if (hash != std::string_view::npos) raw = raw.substr(0, hash);
       raw = detail::trim(raw);
       if (raw.empty()) continue;
+      // A carriage return inside a line (not a CRLF line end, which trim()
+      // drops) is a line break to the writer and to other readers: refused
+      // rather than kept in a name or a description.
+      if (raw.find('\r') != std::string_view::npos) {
+        map_.fail(number, "a carriage return inside a line", raw);
+      }
       const std::size_t colon = raw.find(':');
       if (colon == std::string_view::npos) {
         map_.fail(number, "expected 'key: value'", raw);

@@ -386,6 +386,12 @@ std::string line_column(std::string_view text, std::size_t position) {
 }
 
 Json parse_document(std::string_view text) {
+  // nlohmann's lexer takes a NUL byte for the end of the input and would
+  // silently ignore whatever follows it; JSON text never contains one.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    throw Error(line_column(text, nul + 1) +
+                ": malformed JSON: a NUL byte (JSON text cannot contain one)");
+  }
   DocumentBuilder builder;
   if (Json::sax_parse(text.begin(), text.end(), &builder)) return std::move(builder.document());
   if (builder.syntax_error()) {
@@ -989,7 +995,17 @@ std::string read_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open: " + system_message());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Read in chunks, never past the limit: the size a device reports means nothing.
+  std::string text;
+  std::array<char, 1 << 16> chunk{};
+  while (in) {
+    in.read(chunk.data(), chunk.size());
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > k_max_file_size) {
+      throw Error(path.string() + ": file larger than " + std::to_string(k_max_file_size >> 20U) +
+                  " MiB (the limit of a rulebase file)");
+    }
+  }
   if (in.bad()) throw Error(path.string() + ": cannot read: " + system_message());
   return text;
 }
