@@ -20,11 +20,12 @@ namespace {
 
 constexpr std::size_t k_mask = k_samples - 1;
 static_assert((k_samples & k_mask) == 0, "k_samples must be a power of two");
-/// Rows per batch call: the samples tiled, enough that the threads' start-up
-/// is negligible, few enough that one call of a large engine stays short.
+/// Rows per batch call: the samples tiled, enough that a call lasts milliseconds
+/// (the fastest engines take 40 ns a row: 65536 rows are 2.6 ms) so that starting
+/// the second thread is a small share, few enough that a large engine's call stays short.
 Eigen::Index batch_rows(const Case& c) {
   const auto base = static_cast<Eigen::Index>(k_samples);
-  return c.rules < 100 ? 16 * base : 2 * base;
+  return c.rules < 100 ? 64 * base : 2 * base;
 }
 
 std::span<const double> row(const Case& c, std::size_t r) {

@@ -226,7 +226,7 @@ def main():
     w("")
     notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "analysis.md")
     if os.path.exists(notes):
-        w("## What limits the missed targets")
+        w("## Analysis: what changed, what limits the numbers")
         w("")
         with open(notes, encoding="utf-8") as f:
             w(f.read().rstrip())
