@@ -14,9 +14,11 @@ function(fuzzynav_target_options target)
     endif()
   endif()
   if(FUZZYNAV_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all)
-    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+    # float-cast-overflow (a double too large for the integer it is cast to) is not in
+    # GCC's `undefined` group; it is how a FIS rule index of 1e123 went wrong (docs/limits.md).
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow
+                                             -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined,float-cast-overflow)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       # The instrumentation makes GCC's -Wmaybe-uninitialized report
       # std::variant copies that are initialised (false positives at -O2).
