@@ -16,15 +16,8 @@
 
 namespace fuzzynav::python {
 
-/// `v` with up to 17 significant digits, shortest form that reads back ("2.5", "0.1").
-inline std::string format_number(double v) {
-  char buf[32];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
+/// Numbers in reprs as the C++ side prints them.
+using fuzzy::format_number;
 
 /// Applies `f` to every element of `x` (a Python number or anything numpy converts to a float64
 /// array): a float for a number, otherwise a new array of x's shape.

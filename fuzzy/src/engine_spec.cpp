@@ -42,14 +42,6 @@ constexpr std::size_t k_max_rules = 65536;
 /// output would be infinite or NaN.
 constexpr double k_max_magnitude = 1e100;
 
-// Shortest text that reads back as the same double ("5", "0.1", "inf", "nan").
-std::string format_number(double value) {
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (ec != std::errc{}) return "?";
-  return std::string(buffer.data(), end);
-}
-
 std::string format_range(double min, double max) {
   return "[" + format_number(min) + ", " + format_number(max) + "]";
 }

@@ -33,15 +33,6 @@ std::string pascal_case(std::string_view kebab) {
   return out;
 }
 
-std::string format_number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (ec != std::errc{}) return "nan";
-  return std::string(buffer.data(), end);
-}
-
 std::optional<double> parse_number(std::string_view token) {
   if (token.empty()) return std::nullopt;
   std::string_view body = token;
@@ -291,6 +282,19 @@ void save(const EngineSpec& spec, const std::filesystem::path& path, std::option
     throw Error(path.string() + ": " + e.what());
   }
   detail::write_file_atomically(path, text);
+}
+
+}  // namespace fuzzy
+
+namespace fuzzy {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";  // to_chars writes "-nan" for a negative NaN
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  std::array<char, 32> buffer{};
+  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  if (ec != std::errc{}) return "nan";
+  return std::string(buffer.data(), end);
 }
 
 }  // namespace fuzzy

@@ -27,8 +27,7 @@ std::optional<E> from_pascal(std::string_view name, const Values& values) {
   return std::nullopt;
 }
 
-/// Shortest text that reads back as the same double: "5", "0.25", "nan", "inf", "-inf".
-std::string format_number(double value);
+using fuzzy::format_number;
 /// Parses a whole token as a double ("nan", "inf", "-inf" too); nothing if it is not one.
 std::optional<double> parse_number(std::string_view token);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <fuzzy/rule.hpp>
+#include <fuzzy/term.hpp>
 
 namespace fuzzy {
 namespace {
@@ -52,14 +53,6 @@ std::optional<E> value_of(const std::array<std::pair<E, std::string_view>, N>& t
     if (n == name) return e;
   }
   return std::nullopt;
-}
-
-// Shortest text that reads back as the same double.
-std::string format_number(double value) {
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (ec != std::errc{}) return "nan";
-  return std::string(buffer.data(), end);
 }
 
 }  // namespace

@@ -64,13 +64,6 @@ const ShapeInfo* find_info(Shape shape) noexcept {
   return nullptr;
 }
 
-/// Shortest round-trip form: 5, 2.5, 0.1, 1e+300, inf, nan.
-std::string format_number(double v) {
-  std::array<char, 32> buf{};
-  const auto result = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), result.ptr);
-}
-
 std::string format_list(std::span<const double> values) {
   std::string s = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {

@@ -9,6 +9,10 @@
 
 namespace fuzzy {
 
+/// The shortest text that reads back as the same double: "5", "0.25", "1e+300", "nan",
+/// "inf", "-inf". Every message and writer of the library prints numbers with it.
+std::string format_number(double value);
+
 /// The membership function shapes. Parameters follow fuzzylite's order.
 ///
 /// | shape                | params                                   |
