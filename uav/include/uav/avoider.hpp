@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <fuzzy/engine.hpp>
+#include <uav/avoidance.hpp>
 #include <uav/sensor.hpp>
 
 namespace uav {
@@ -33,14 +34,6 @@ struct AvoiderParams {
   double escape_speed = 60.0;
   /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
   void validate(std::string_view where = "avoider") const;
-};
-
-/// What the avoider asks for: a speed and a change of the direction of motion.
-struct AvoidanceDecision {
-  double speed = 0.0;           ///< commanded speed, ft/s (the slowest of the obstacles' demands)
-  double heading_change = 0.0;  ///< rad, positive = turn left (weighted over the obstacles)
-  std::size_t dominant = 0;     ///< index into the detections of the heaviest weight
-  bool valid = false;           ///< false when there were no detections or the engine gave NaN
 };
 
 /// The paper's fuzzy logic controller (section 3) wrapped for several obstacles.

@@ -45,6 +45,16 @@ struct Detection {
   /// The obstacle's velocity, world frame, ft/s, noise-free (a tracking sensor's estimate;
   /// zero for a static obstacle).
   Vec2 velocity = Vec2::Zero();
+  /// The obstacle's silhouette as the sensor sees it: of the boundary points within `range`
+  /// (the field of view decides only whether the obstacle is detected at all), the one
+  /// furthest counter-clockwise and the one furthest clockwise as seen from the UAV, and
+  /// their bearings relative to the heading, unwrapped about `alpha` so that
+  /// right_alpha <= alpha <= left_alpha (the span may exceed pi around a concave obstacle).
+  /// Noise-free. A circle wholly in range gives its two tangent points.
+  Vec2 left_point = Vec2::Zero();
+  Vec2 right_point = Vec2::Zero();
+  double left_alpha = 0.0;   ///< rad
+  double right_alpha = 0.0;  ///< rad
 };
 
 /// Range- and field-of-view-limited obstacle detector with optional seeded

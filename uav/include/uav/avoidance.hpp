@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+
+#include <uav/geometry.hpp>
+#include <uav/sensor.hpp>
+#include <uav/tracker.hpp>
+
+namespace uav {
+
+/// What an avoider asks for: a speed and a change of the direction of motion.
+struct AvoidanceDecision {
+  double speed = 0.0;           ///< commanded speed, ft/s
+  double heading_change = 0.0;  ///< rad, positive = turn left, relative to Situation::course
+  std::size_t dominant = 0;     ///< index into the detections of the one that weighed most
+  bool valid = false;           ///< false when there were no detections or no usable answer
+};
+
+/// Everything an avoider may use at one step: the UAV's own motion, the sensor's sweep and
+/// where the path is. Obstacles are known only through the detections (no avoider sees the
+/// scenario's obstacle list).
+struct Situation {
+  Vec2 position = Vec2::Zero();  ///< ft, world frame
+  Vec2 velocity = Vec2::Zero();  ///< ft/s, world frame
+  double course = 0.0;           ///< direction of motion, rad; the detections' alphas are from it
+  std::span<const Detection> detections;  ///< this step's sweep, in obstacle order
+  /// The path near the UAV: its nearest point, unit tangent there and signed cross-track
+  /// distance (+ left of travel), ft.
+  Vec2 path_point = Vec2::Zero();
+  Vec2 path_tangent = Vec2::UnitX();
+  double cross_track = 0.0;
+  double path_speed = 0.0;  ///< ft/s, the speed the path is flown at
+  CommandLimits limits{};   ///< the commands are saturated to these afterwards
+  double safety_radius = 0.0;  ///< ft, the clearance the run must keep
+};
+
+/// One avoidance strategy behind the arbitration: the paper's fuzzy controller
+/// (`FuzzyAvoider`), an artificial potential field (`PotentialFieldAvoider`) or a velocity
+/// obstacle (`VelocityObstacleAvoider`). A policy may keep memory between steps (a chosen
+/// side); reset() forgets it. Not thread-safe: each simulation owns its own copy (clone()).
+class AvoidancePolicy {
+ public:
+  virtual ~AvoidancePolicy() = default;
+  /// The decision for this step. Never throws; allocation-free after the first steps.
+  virtual AvoidanceDecision decide(const Situation& situation) = 0;
+  /// Forgets what earlier steps left behind.
+  virtual void reset() noexcept = 0;
+  /// An independent copy (same settings, memory reset or copied).
+  [[nodiscard]] virtual std::unique_ptr<AvoidancePolicy> clone() const = 0;
+  /// "fuzzy", "apf", "velocity-obstacle".
+  [[nodiscard]] virtual const char* kind() const noexcept = 0;
+
+ protected:
+  AvoidancePolicy() = default;
+  AvoidancePolicy(const AvoidancePolicy&) = default;
+  AvoidancePolicy& operator=(const AvoidancePolicy&) = default;
+};
+
+}  // namespace uav
