@@ -111,8 +111,14 @@ py::list obstacles_list(const Run& run) {
 uav::AvoiderParams avoider_params(double engage_distance, double release_distance,
                                   double release_time, double head_on_band, double weight_floor,
                                   double escape_speed) {
-  return uav::AvoiderParams{engage_distance, release_distance, release_time,
-                            head_on_band,    weight_floor,     escape_speed};
+  uav::AvoiderParams p;
+  p.engage_distance = engage_distance;
+  p.release_distance = release_distance;
+  p.release_time = release_time;
+  p.head_on_band = head_on_band;
+  p.weight_floor = weight_floor;
+  p.escape_speed = escape_speed;
+  return p;
 }
 
 py::dict params_dict(const uav::AvoiderParams& p) {

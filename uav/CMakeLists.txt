@@ -1,5 +1,8 @@
 add_library(fuzzynav_uav
+  src/arbiter.cpp
+  src/avoidance.cpp
   src/avoider.cpp
+  src/battery.cpp
   src/dynamics.cpp
   src/obstacle.cpp
   src/path.cpp

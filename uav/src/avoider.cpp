@@ -53,11 +53,24 @@ void AvoiderParams::validate(std::string_view where) const {
   if (!std::isfinite(release_time) || release_time < 0.0) {
     fail(where, "release_time", "must be finite and >= 0", release_time);
   }
+  if (!(std::isfinite(hold_distance) && hold_distance >= 0.0 &&
+        hold_distance <= release_distance)) {
+    fail(where, "hold_distance", "must be finite and in [0, release_distance]", hold_distance);
+  }
   if (!(head_on_band >= 0.0 && head_on_band <= std::numbers::pi / 4.0)) {
     fail(where, "head_on_band", "must be in [0, pi/4]", head_on_band);
   }
   if (!std::isfinite(weight_floor) || weight_floor <= 0.0) {
     fail(where, "weight_floor", "must be finite and > 0", weight_floor);
+  }
+  if (!(std::isfinite(gap_clearance) && gap_clearance >= 0.0)) {
+    fail(where, "gap_clearance", "must be finite and >= 0", gap_clearance);
+  }
+  if (!(side_hysteresis >= 0.0 && side_hysteresis <= std::numbers::pi)) {
+    fail(where, "side_hysteresis", "must be in [0, pi]", side_hysteresis);
+  }
+  if (!(std::isfinite(turn_gain) && turn_gain >= 1.0 && turn_gain <= 10.0)) {
+    fail(where, "turn_gain", "must be in [1, 10]", turn_gain);
   }
   if (!std::isfinite(escape_speed) || escape_speed < 0.0) {
     fail(where, "escape_speed", "must be finite and >= 0", escape_speed);
@@ -103,12 +116,7 @@ AvoidanceDecision Avoider::command(double d, double alpha) const noexcept {
 
 double Avoider::relative_bearing(const Detection& detection, const Vec2& own_velocity,
                                  double heading) noexcept {
-  if (detection.velocity.x() == 0.0 && detection.velocity.y() == 0.0) return detection.alpha;
-  // The line of sight is at heading + alpha (the sensor measures from `heading`); measured
-  // from the relative velocity w instead, the bearing is heading + alpha - atan2(w).
-  const Vec2 w = own_velocity - detection.velocity;
-  if (w.squaredNorm() == 0.0) return detection.alpha;
-  return wrap_angle(heading + detection.alpha - std::atan2(w.y(), w.x()));
+  return relative_view(detection, own_velocity, heading).alpha;
 }
 
 bool Avoider::closing(const Detection& detection, double heading) noexcept {
@@ -155,6 +163,108 @@ AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const V
   best.heading_change = weighted / total;
   best.valid = true;
   return best;
+}
+
+AvoidanceDecision Avoider::decide(const Situation& here) {
+  AvoidanceDecision out;
+  if (params_.aim == AvoiderParams::Aim::nearest) {
+    out = decide(here.detections, here.velocity, here.course);
+    out.heading_change *= params_.turn_gain;
+    return out;
+  }
+  const std::span<const Detection> dets = here.detections;
+  views_.resize(dets.size());
+  order_.clear();
+  for (std::size_t i = 0; i < dets.size(); ++i) {
+    const Detection& det = dets[i];
+    if (det.obstacle >= side_.size()) side_.resize(det.obstacle + 1, 0);
+    views_[i] = relative_view(det, here.velocity, here.course);
+    const RelativeView& v = views_[i];
+    if (std::isfinite(det.d) && std::isfinite(v.left) && std::isfinite(v.right)) {
+      order_.push_back(i);
+    }
+  }
+  if (order_.empty()) return out;
+  // The angular margin a gap needs on this obstacle's side: the clearance seen at distance d.
+  const double clearance = params_.gap_clearance;
+  auto margin = [&](std::size_t i) {
+    const double d = std::max(dets[i].d, 1e-9);
+    return d <= clearance ? std::numbers::pi / 2.0 : std::asin(clearance / d);
+  };
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    return views_[a].right < views_[b].right || (views_[a].right == views_[b].right && a < b);
+  });
+  // Sweep counter-clockwise, merging silhouettes whose gap is too narrow to fly through.
+  groups_.clear();
+  double reach = 0.0;  // the current group's left edge plus its margin
+  for (const std::size_t i : order_) {
+    const RelativeView& v = views_[i];
+    const bool closing_i = closing(dets[i], here.course);
+    if (!groups_.empty() && v.right - margin(i) <= reach) {
+      Group& g = groups_.back();
+      g.right = std::min(g.right, v.right);
+      if (v.left > g.left) g.left = v.left;
+      reach = std::max(reach, v.left + margin(i));
+      if (dets[i].d < g.d) {
+        g.d = dets[i].d;
+        g.first = i;
+      }
+      g.closing = g.closing || closing_i;
+      continue;
+    }
+    groups_.push_back({v.left, v.right, dets[i].d, i, closing_i});
+    reach = v.left + margin(i);
+  }
+  double speed = std::numeric_limits<double>::infinity();
+  double weighted = 0.0;
+  double total = 0.0;
+  double heaviest = -1.0;
+  constexpr double k_edge = 1e-9;  // alpha just off the nose, on the side to turn away from
+  for (const Group& g : groups_) {
+    // The side: remembered for the nearest member (or any member), else the cheaper turn.
+    signed char side = side_[dets[g.first].obstacle];
+    if (side == 0) {
+      for (const std::size_t i : order_) {
+        const RelativeView& v = views_[i];
+        if (v.right >= g.right && v.left <= g.left && side_[dets[i].obstacle] != 0) {
+          side = side_[dets[i].obstacle];
+          break;
+        }
+      }
+    }
+    const double cost_left = std::max(0.0, g.left);     // turn left until the left edge is clear
+    const double cost_right = std::max(0.0, -g.right);  // turn right likewise
+    if (side == 0) {
+      side = cost_left < cost_right ? 1 : -1;  // a tie turns right (the rules of the air)
+    } else if (side > 0 && cost_right < cost_left - params_.side_hysteresis) {
+      side = -1;
+    } else if (side < 0 && cost_left < cost_right - params_.side_hysteresis) {
+      side = 1;
+    }
+    for (const std::size_t i : order_) {
+      const RelativeView& v = views_[i];
+      if (v.right >= g.right && v.left <= g.left) side_[dets[i].obstacle] = side;
+    }
+    // Passing left keeps the group on the right: the rules see its left edge, at least just
+    // right of the nose (aimed into the silhouette: the strongest turn).
+    const double alpha = side > 0 ? std::clamp(g.left, -std::numbers::pi, -k_edge)
+                                  : std::clamp(g.right, k_edge, std::numbers::pi);
+    const AvoidanceDecision one = command(g.d, alpha);
+    if (!one.valid) continue;
+    const double w = 1.0 / std::pow(std::max(g.d, params_.weight_floor), 2);
+    speed = std::min(speed, g.closing ? std::max(one.speed, params_.escape_speed) : one.speed);
+    weighted += w * one.heading_change;
+    total += w;
+    if (w > heaviest) {
+      heaviest = w;
+      out.dominant = g.first;
+    }
+  }
+  if (total <= 0.0) return AvoidanceDecision{};
+  out.speed = speed;
+  out.heading_change = params_.turn_gain * weighted / total;
+  out.valid = true;
+  return out;
 }
 
 void Avoider::reset() noexcept {

@@ -447,15 +447,30 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     r.number(*it, "/sensor", "bearing_noise_sd", s.sensor.bearing_noise_sd);
   }
   if (const auto it = doc.find("avoider"); it != doc.end()) {
-    r.object(*it, "/avoider",
-             {"engage_distance", "release_distance", "release_time", "head_on_band", "weight_floor",
-              "escape_speed"});
+    r.object(
+        *it, "/avoider",
+        {"engage_distance", "release_distance", "release_time", "hold_distance", "head_on_band",
+         "weight_floor", "escape_speed", "aim", "gap_clearance", "side_hysteresis", "turn_gain"});
     r.number(*it, "/avoider", "engage_distance", s.avoider.engage_distance);
     r.number(*it, "/avoider", "release_distance", s.avoider.release_distance);
     r.number(*it, "/avoider", "release_time", s.avoider.release_time);
     r.number(*it, "/avoider", "head_on_band", s.avoider.head_on_band);
     r.number(*it, "/avoider", "weight_floor", s.avoider.weight_floor);
     r.number(*it, "/avoider", "escape_speed", s.avoider.escape_speed);
+    r.number(*it, "/avoider", "hold_distance", s.avoider.hold_distance);
+    r.number(*it, "/avoider", "gap_clearance", s.avoider.gap_clearance);
+    r.number(*it, "/avoider", "side_hysteresis", s.avoider.side_hysteresis);
+    r.number(*it, "/avoider", "turn_gain", s.avoider.turn_gain);
+    if (const auto aim = it->find("aim"); aim != it->end()) {
+      const std::string v = r.string(*aim, "/avoider/aim");
+      if (v == "nearest") {
+        s.avoider.aim = AvoiderParams::Aim::nearest;
+      } else if (v == "silhouette") {
+        s.avoider.aim = AvoiderParams::Aim::silhouette;
+      } else {
+        r.fail("/avoider/aim", "expected \"nearest\" or \"silhouette\", got \"" + v + "\"");
+      }
+    }
   }
   {
     const std::filesystem::path rel = r.string(r.need(doc, root, "rulebase"), "/rulebase");
@@ -577,12 +592,18 @@ std::string scenario_to_json(const ScenarioSpec& s) {
                    {"field_of_view", s.sensor.field_of_view},
                    {"range_noise_sd", s.sensor.range_noise_sd},
                    {"bearing_noise_sd", s.sensor.bearing_noise_sd}};
-  doc["avoider"] = {{"engage_distance", s.avoider.engage_distance},
-                    {"release_distance", s.avoider.release_distance},
-                    {"release_time", s.avoider.release_time},
-                    {"head_on_band", s.avoider.head_on_band},
-                    {"weight_floor", s.avoider.weight_floor},
-                    {"escape_speed", s.avoider.escape_speed}};
+  doc["avoider"] = {
+      {"engage_distance", s.avoider.engage_distance},
+      {"release_distance", s.avoider.release_distance},
+      {"release_time", s.avoider.release_time},
+      {"head_on_band", s.avoider.head_on_band},
+      {"weight_floor", s.avoider.weight_floor},
+      {"escape_speed", s.avoider.escape_speed},
+      {"hold_distance", s.avoider.hold_distance},
+      {"aim", s.avoider.aim == AvoiderParams::Aim::nearest ? "nearest" : "silhouette"},
+      {"gap_clearance", s.avoider.gap_clearance},
+      {"side_hysteresis", s.avoider.side_hysteresis},
+      {"turn_gain", s.avoider.turn_gain}};
   doc["rulebase"] = s.rulebase;
   Json obstacles = Json::array();
   for (const ObstacleSpec& o : s.obstacles) {

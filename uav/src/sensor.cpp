@@ -129,6 +129,114 @@ Nearest nearest_in_wedge(const Wedge& w, const Obstacle& obstacle) noexcept {
   return best;
 }
 
+/// Angle of `v`, rad.
+double angle_of(const Vec2& v) noexcept { return std::atan2(v.y(), v.x()); }
+
+/// The silhouette of `obstacle` within `range` of `origin`: the extreme bearings, measured
+/// from the direction of `reference` (a boundary point, the nearest one) and unwrapped
+/// continuously along the boundary, so that a concave obstacle half around the UAV can span
+/// more than pi. Writes the offsets (left >= 0 >= right) and the points.
+struct Silhouette {
+  double left = 0.0;
+  double right = 0.0;
+  Vec2 left_point = Vec2::Zero();
+  Vec2 right_point = Vec2::Zero();
+
+  void offer(double theta, const Vec2& q) noexcept {
+    if (theta > left) {
+      left = theta;
+      left_point = q;
+    }
+    if (theta < right) {
+      right = theta;
+      right_point = q;
+    }
+  }
+};
+
+Silhouette silhouette(const Obstacle& obstacle, const Vec2& origin, const Vec2& reference,
+                      double range) noexcept {
+  Silhouette out;
+  out.left_point = out.right_point = reference;
+  const double phi0 = angle_of(reference - origin);
+  if (obstacle.is_circle()) {
+    const Vec2 c = obstacle.position() - origin;
+    const double dist = c.norm();
+    const double r = obstacle.radius();
+    if (!(dist > r)) {  // inside or on it: everything around
+      out.left = std::numbers::pi;
+      out.right = -std::numbers::pi;
+      return out;
+    }
+    const double centre = wrap_angle(angle_of(c) - phi0);
+    const double tangent = std::sqrt(dist * dist - r * r);
+    double half = 0.0;
+    double reach = 0.0;
+    if (tangent <= range) {
+      half = std::asin(std::min(1.0, r / dist));
+      reach = tangent;
+    } else {
+      // Where the circle meets the range circle (law of cosines).
+      half = std::acos(
+          std::clamp((dist * dist + range * range - r * r) / (2.0 * dist * range), -1.0, 1.0));
+      reach = range;
+    }
+    out.left = std::max(0.0, centre + half);
+    out.right = std::min(0.0, centre - half);
+    out.left_point = origin + reach * Vec2(std::cos(phi0 + out.left), std::sin(phi0 + out.left));
+    out.right_point = origin + reach * Vec2(std::cos(phi0 + out.right), std::sin(phi0 + out.right));
+    return out;
+  }
+  const auto v = obstacle.world_vertices();
+  const std::size_t n = v.size();
+  // Unwrapped bearings of the vertices, walking along the boundary (each edge subtends less
+  // than pi from a point outside it), then shifted so the reference point's bearing is 0.
+  auto bearing = [&](const Vec2& q) { return angle_of(q - origin); };
+  double theta = wrap_angle(bearing(v[0]) - phi0);
+  double best = std::numeric_limits<double>::infinity();
+  double theta_ref = 0.0;
+  // First pass: where the reference lies on the unwrapped scale.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % n];
+    const Vec2 ab = b - a;
+    const double t = std::clamp((reference - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    const double e = (a + t * ab - reference).squaredNorm();
+    if (e < best) {
+      best = e;
+      theta_ref = theta + wrap_angle(bearing(reference) - bearing(a));
+    }
+    theta += wrap_angle(bearing(b) - bearing(a));
+  }
+  const double shift = -2.0 * std::numbers::pi * std::round(theta_ref / (2.0 * std::numbers::pi));
+  theta = wrap_angle(bearing(v[0]) - phi0) + shift;
+  const double range2 = range * range;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % n];
+    const Vec2 ab = b - a;
+    // The part of the edge within range: |a + t ab - origin|^2 <= range^2, t in [0, 1].
+    const Vec2 ao = a - origin;
+    const double qa = ab.squaredNorm();
+    const double qb = ao.dot(ab);
+    const double qc = ao.squaredNorm() - range2;
+    const double disc = qb * qb - qa * qc;
+    if (disc >= 0.0) {
+      const double root = std::sqrt(disc);
+      const double t0 = std::max(0.0, (-qb - root) / qa);
+      const double t1 = std::min(1.0, (-qb + root) / qa);
+      if (t0 <= t1) {
+        for (const double t : {t0, t1}) {
+          const Vec2 q = a + t * ab;
+          out.offer(theta + wrap_angle(bearing(q) - bearing(a)), q);
+        }
+      }
+    }
+    theta += wrap_angle(bearing(b) - bearing(a));
+  }
+  return out;
+}
+
 }  // namespace
 }  // namespace detail
 
@@ -193,6 +301,18 @@ void Sensor::sense(const Vec2& position, double heading, std::span<const Obstacl
     }
     if (spec_.bearing_noise_sd > 0.0) {
       det.alpha = wrap_angle(det.alpha + spec_.bearing_noise_sd * normal_(rng_));
+    }
+    // The silhouette turns with the (noisy) bearing of the nearest point.
+    if (best.d2 > 0.0 && !det.inside) {
+      const detail::Silhouette sil = detail::silhouette(ob, position, best.point, spec_.range);
+      det.left_point = sil.left_point;
+      det.right_point = sil.right_point;
+      det.left_alpha = det.alpha + sil.left;
+      det.right_alpha = det.alpha + sil.right;
+    } else {  // on or inside the boundary: it is all around
+      det.left_point = det.right_point = best.point;
+      det.left_alpha = det.alpha + std::numbers::pi;
+      det.right_alpha = det.alpha - std::numbers::pi;
     }
     out.push_back(det);
   }

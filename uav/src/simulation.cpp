@@ -13,11 +13,6 @@
 namespace uav {
 namespace {
 
-/// Bearings at least this far off the nose are abeam or behind, rad.
-constexpr double k_abeam = std::numbers::pi / 2.0 - 1e-9;
-/// Bearings closer than this to the nose are in front (alpha's Heading and Fit terms), rad.
-constexpr double k_front = std::numbers::pi / 4.0;
-
 [[noreturn]] void bad(const std::string& pointer, std::string_view what, double value) {
   std::ostringstream os;
   os << pointer << ": " << what << ", got " << value;
@@ -123,6 +118,13 @@ double unwrapped_heading(const State& s) {
   return std::get<PaperState>(s).theta;
 }
 
+/// The point the tracker steers onto the path: the look-ahead point for the unicycle, the
+/// UAV itself for the paper model (Sample::heading is the unicycle's heading).
+Vec2 control_point(const ScenarioSpec& spec, const Vec2& position, double heading) {
+  if (spec.model == VehicleModel::paper) return position;
+  return position + spec.tracker.look_ahead * Vec2(std::cos(heading), std::sin(heading));
+}
+
 bool arrived_at(const Path& path, const Vec2& p, double radius) {
   if ((p - path.end()).norm() > radius) return false;
   // Near the end along the path too, so a closed path does not "arrive" at its start.
@@ -131,16 +133,13 @@ bool arrived_at(const Path& path, const Vec2& p, double radius) {
 
 }  // namespace
 
-const char* to_string(Mode mode) noexcept {
-  switch (mode) {
-    case Mode::track:
-      return "track";
-    case Mode::avoid:
-      return "avoid";
-    case Mode::rejoin:
-      return "rejoin";
-  }
-  return "track";
+const char* to_string(VehicleModel model) noexcept {
+  return model == VehicleModel::paper ? "paper" : "unicycle";
+}
+
+bool passed(const ScenarioSpec& spec, const Metrics& m) noexcept {
+  return !m.collision && m.min_clearance >= spec.safety_radius && m.arrival_time.has_value() &&
+         m.rejoined;
 }
 
 void ScenarioSpec::validate() const {
@@ -243,16 +242,21 @@ Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
       flown += (s.position - samples[k - 1].position).norm();
       if (s.mode != samples[k - 1].mode) ++m.mode_switches;
     }
-    if (!m.arrival_time && arrived_at(path, s.position, spec.arrival_radius)) {
+    if (!m.arrival_time &&
+        arrived_at(path, control_point(spec, s.position, s.heading), spec.arrival_radius)) {
       m.arrival_time = s.t;
     }
   }
   m.cross_track_rms = std::sqrt(sum_sq / static_cast<double>(samples.size()));
   m.path_length_ratio = flown / path.length();
   m.duration = samples.back().t;
-  for (const Episode& e : episodes) {
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const Episode& e = episodes[i];
     if (!e.rejoined) {
-      m.rejoined = false;
+      // The run stopped on arrival while this last avoidance was still rejoining: n/a.
+      const bool ended_by_arrival =
+          i + 1 == episodes.size() && m.arrival_time && *m.arrival_time >= samples.back().t - 1e-9;
+      if (!ended_by_arrival) m.rejoined = false;
       continue;
     }
     const double wait = *e.rejoined - e.end;
@@ -268,9 +272,16 @@ Simulation::Simulation(ScenarioSpec spec)
       }()) {}
 
 Simulation::Simulation(ScenarioSpec spec, Avoider avoider)
+    : Simulation(
+          [&] {
+            // The avoider's own settings govern the hand-over too.
+            spec.avoider = avoider.params();
+            return std::move(spec);
+          }(),
+          static_cast<const AvoidancePolicy&>(avoider)) {}
+
+Simulation::Simulation(ScenarioSpec spec, const AvoidancePolicy& policy)
     : spec_([&] {
-        // The avoider's own settings govern the hand-over too.
-        spec.avoider = avoider.params();
         spec.validate();
         return std::move(spec);
       }()),
@@ -281,7 +292,7 @@ Simulation::Simulation(ScenarioSpec spec, Avoider avoider)
                  p.hold_time = spec_.step;
                  return p;
                }()),
-      avoider_(std::move(avoider)) {}
+      policy_(policy.clone()) {}
 
 Command Simulation::guard(const State& s, const Command& u,
                           std::span<const Detection> detections) const {
@@ -298,8 +309,45 @@ Command Simulation::guard(const State& s, const Command& u,
     const double rate = spec_.autopilot.b0() / spec_.autopilot.b1() * (u.heading - p.theta);
     wanted = wrap_angle(p.theta + std::atan2(p.l * rate, u.speed) - now);
   }
-  // Each obstacle point near enough must stay abeam or behind: a point at bearing alpha > 0
-  // (left) allows turns up to alpha - pi/2, one on the right turns down to alpha + pi/2.
+  if (spec_.avoider.aim == AvoiderParams::Aim::silhouette) {
+    // The course must stay out of every near obstacle's collision cone: its silhouette
+    // widened by the clearance seen at its distance. Inside one (or a chain of overlapping
+    // ones), the nearer edge of their union is taken.
+    const double clearance = spec_.avoider.gap_clearance;
+    auto cone = [&](const Detection& d, double& a, double& b) {
+      if (!(d.d < spec_.avoider.engage_distance)) return false;
+      const RelativeView v = relative_view(d, vel, now);
+      const double m =
+          d.d <= clearance ? std::numbers::pi / 2.0 : std::asin(std::min(1.0, clearance / d.d));
+      a = v.right - m;
+      b = v.left + m;
+      return std::isfinite(a) && std::isfinite(b);
+    };
+    double lo = wanted;
+    double hi = wanted;
+    bool blocked = false;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const Detection& d : detections) {
+        double a = 0.0, b = 0.0;
+        if (!cone(d, a, b) || b < lo || a > hi || (a >= lo && b <= hi && blocked)) continue;
+        if (a < lo || b > hi || !blocked) {
+          lo = std::min(lo, a);
+          hi = std::max(hi, b);
+          blocked = true;
+          grew = true;
+        }
+      }
+    }
+    if (!blocked) return u;
+    const double allowed = wanted - lo <= hi - wanted ? lo : hi;
+    return saturate(avoid_command(spec_.autopilot, s, {spec_.path.speed, allowed, 0, true},
+                                  spec_.tracker.singular_radius),
+                    unwrapped_heading(s), spec_.tracker.limits);
+  }
+  // Aim::nearest (the paper's reading): each obstacle point near enough must stay abeam or
+  // behind: a point at bearing alpha > 0 (left) allows turns up to alpha - pi/2, one on the
+  // right turns down to alpha + pi/2.
   double lo = -std::numbers::pi;
   double hi = std::numbers::pi;
   for (const Detection& d : detections) {
@@ -333,7 +381,8 @@ Result Simulation::run() {
   SensorSpec sensor_spec = spec_.sensor;
   sensor_spec.seed = spec_.seed;
   Sensor sensor(sensor_spec, "/sensor");
-  avoider_.reset();
+  policy_->reset();
+  Arbiter arbiter(spec_.avoider, spec_.rejoin_tolerance);
 
   result.samples.reserve(steps + 1);
   result.obstacle_poses.assign(obstacles.size(), {});
@@ -342,9 +391,7 @@ Result Simulation::run() {
   State state = initial_state(spec_);
   std::vector<Detection> detections;
   detections.reserve(obstacles.size());
-  Mode mode = Mode::track;
-  double t_ref = 0.0;                 // where on the path's timetable the reference is
-  std::optional<double> clear_since;  // avoid mode: when the last threat was lost
+  double t_ref = 0.0;  // where on the path's timetable the reference is
   double last_avoid_speed = spec_.path.speed;
 
   for (std::size_t k = 0; k <= steps; ++k) {
@@ -355,44 +402,19 @@ Result Simulation::run() {
     sensor.sense(pos, dir, obstacles, detections);
     const PathProjection proj = path_.project(pos);
 
-    // Arbitration: engage below engage_distance; release after release_time with nothing
-    // nearer than release_distance; back to "track" once within rejoin_tolerance.
-    // Threats: obstacles ahead of the beam (|alpha| < pi/2, in the obstacle's frame); one
-    // abeam or behind, where alpha's Leaving terms are fully true, is being left behind. While
-    // rejoining, only an obstacle in front (|alpha| < pi/4) calls the avoider back: one being
-    // passed is kept abeam by the guard below instead.
-    double nearest_seen = std::numeric_limits<double>::infinity();
-    double nearest_front = std::numeric_limits<double>::infinity();
-    for (const Detection& d : detections) {
-      const double bearing = std::abs(Avoider::relative_bearing(d, vel, dir));
-      if (bearing < k_abeam) nearest_seen = std::min(nearest_seen, d.d);
-      if (bearing < k_front) nearest_front = std::min(nearest_front, d.d);
+    const Mode before = arbiter.mode();
+    const Mode mode = arbiter.update(t, detections, vel, dir, proj.cross_track);
+    if (before == Mode::track && mode == Mode::avoid) {
+      result.episodes.push_back({t, t, std::nullopt});  // engaging from rejoin: same episode
     }
-    if (mode != Mode::avoid) {
-      const double threat = mode == Mode::track ? nearest_seen : nearest_front;
-      if (threat < spec_.avoider.engage_distance) {
-        // Engaging again before the path was rejoined continues the same episode.
-        if (mode == Mode::track) result.episodes.push_back({t, t, std::nullopt});
-        mode = Mode::avoid;
-        clear_since.reset();
-      }
-    } else if (nearest_seen < spec_.avoider.release_distance) {
-      clear_since.reset();
-    } else {
-      if (!clear_since) clear_since = t;
-      if (t - *clear_since >= spec_.avoider.release_time - 1e-9) {
-        mode = Mode::rejoin;
-        result.episodes.back().end = t;
-        // The reference restarts beside the UAV: the tracker rejoins the path, it does not
-        // chase the point the timetable reached meanwhile.
-        t_ref = proj.time;
-        avoider_.reset();
-      }
+    if (before == Mode::avoid && mode != Mode::avoid) {
+      result.episodes.back().end = t;
+      // The reference restarts beside the UAV: the tracker rejoins the path, it does not
+      // chase the point the timetable reached meanwhile.
+      t_ref = proj.time;
+      policy_->reset();
     }
-    if (mode == Mode::rejoin && std::abs(proj.cross_track) <= spec_.rejoin_tolerance) {
-      mode = Mode::track;
-      result.episodes.back().rejoined = t;
-    }
+    if (before != Mode::track && mode == Mode::track) result.episodes.back().rejoined = t;
     if (mode == Mode::avoid) result.episodes.back().end = t;
 
     Sample s;
@@ -410,11 +432,23 @@ Result Simulation::run() {
       result.obstacle_poses[i].push_back({obstacles[i].position(), obstacles[i].heading()});
     }
     if (k == steps) break;
-    if (arrived_at(path_, pos, spec_.arrival_radius)) break;  // the arrival_time metric
+    // The arrival_time metric.
+    if (arrived_at(path_, control_point(spec_, pos, dir), spec_.arrival_radius)) break;
 
     Command u;
     if (mode == Mode::avoid) {
-      const AvoidanceDecision d = avoider_.decide(detections, vel, dir);
+      Situation here;
+      here.position = pos;
+      here.velocity = vel;
+      here.course = dir;
+      here.detections = detections;
+      here.path_point = proj.point;
+      here.path_tangent = proj.tangent;
+      here.cross_track = proj.cross_track;
+      here.path_speed = spec_.path.speed;
+      here.limits = spec_.tracker.limits;
+      here.safety_radius = spec_.safety_radius;
+      const AvoidanceDecision d = policy_->decide(here);
       if (d.valid) {
         last_avoid_speed = d.speed;
         u = saturate(avoid_command(spec_.autopilot, state, d, spec_.tracker.singular_radius),

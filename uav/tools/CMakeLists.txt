@@ -1,5 +1,5 @@
 # The `uav-sim` command-line tool: runs scenarios, writes trajectories, metrics, figures.
-add_executable(uav_sim uav_sim.cpp)
+add_executable(uav_sim uav_sim.cpp battery_cli.cpp)
 set_target_properties(uav_sim PROPERTIES OUTPUT_NAME uav-sim)
 fuzzynav_target_options(uav_sim)
 target_link_libraries(uav_sim PRIVATE fuzzynav::uav)

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "battery_cli.hpp"
+
 #include <fuzzy/error.hpp>
 #include <uav/report.hpp>
 #include <uav/scenario.hpp>
@@ -205,6 +207,7 @@ int run(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "battery") return battery_main(argc - 1, argv + 1);
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {

@@ -18,6 +18,23 @@ struct AvoidanceDecision {
   bool valid = false;           ///< false when there were no detections or no usable answer
 };
 
+/// How one detection looks in the frame of its obstacle: bearings measured from the UAV's
+/// velocity relative to the obstacle, own velocity - Detection::velocity (for a static
+/// obstacle, or when that relative velocity is zero, the sensor's alphas: measured from the
+/// course), rad.
+struct RelativeView {
+  double alpha = 0.0;  ///< the nearest point, wrapped to (-pi, pi]
+  double left = 0.0;   ///< the silhouette's counter-clockwise edge (>= alpha, unwrapped)
+  double right = 0.0;  ///< the silhouette's clockwise edge (<= alpha, unwrapped)
+  /// Whether some of the silhouette lies within +-`half` of the relative velocity's direction.
+  [[nodiscard]] bool ahead(double half) const noexcept { return right < half && left > -half; }
+};
+
+/// The view of `detection` from a UAV moving with `own_velocity` whose sensor looks along
+/// `course` (the angle the detection's alphas are measured from).
+[[nodiscard]] RelativeView relative_view(const Detection& detection, const Vec2& own_velocity,
+                                         double course) noexcept;
+
 /// Everything an avoider may use at one step: the UAV's own motion, the sensor's sweep and
 /// where the path is. Obstacles are known only through the detections (no avoider sees the
 /// scenario's obstacle list).
@@ -31,8 +48,8 @@ struct Situation {
   Vec2 path_point = Vec2::Zero();
   Vec2 path_tangent = Vec2::UnitX();
   double cross_track = 0.0;
-  double path_speed = 0.0;  ///< ft/s, the speed the path is flown at
-  CommandLimits limits{};   ///< the commands are saturated to these afterwards
+  double path_speed = 0.0;     ///< ft/s, the speed the path is flown at
+  CommandLimits limits{};      ///< the commands are saturated to these afterwards
   double safety_radius = 0.0;  ///< ft, the clearance the run must keep
 };
 

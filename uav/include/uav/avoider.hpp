@@ -15,6 +15,7 @@ namespace uav {
 
 /// Settings of the avoider and of its hand-over with the tracker (docs/uav.md, "Arbitration").
 /// Class invariant (validate()): 0 < engage_distance <= release_distance, release_time >= 0,
+/// 0 <= hold_distance <= release_distance,
 /// head_on_band in [0, pi/4], weight_floor > 0, escape_speed >= 0, all finite.
 struct AvoiderParams {
   /// The avoider takes control when an obstacle is detected nearer than this, ft.
@@ -23,6 +24,9 @@ struct AvoiderParams {
   double release_distance = 175.0;
   /// ... for this long without interruption, s (hysteresis in distance and in time).
   double release_time = 1.0;
+  /// ... and while any obstacle at all is nearer than this, ft (whatever its bearing: beside a
+  /// wall or inside a notch the avoider keeps control). 0 = no such hold.
+  double hold_distance = 40.0;
   /// Bearings within +-head_on_band of the nose keep the side first chosen for that obstacle
   /// (an obstacle exactly ahead counts as left: the UAV turns right, as the rules of the air
   /// say), so a noisy bearing near 0 cannot flip the turn back and forth, rad.
@@ -32,6 +36,22 @@ struct AvoiderParams {
   /// Speed demanded for an obstacle that moves toward the UAV, ft/s (at least this; Table 1's
   /// slow-downs would only let it arrive sooner). 0 = always Table 1.
   double escape_speed = 60.0;
+  /// Which point of an obstacle the rules' d and alpha describe (docs/uav.md, "What the rules
+  /// see"). `nearest`: the nearest boundary point, as the paper reads. `silhouette`: d is the
+  /// nearest point's distance, alpha the bearing of the silhouette edge the UAV passes, seen
+  /// so that Table 2 turns until that edge is clear; obstacles whose silhouettes overlap (or
+  /// leave a gap narrower than `gap_clearance` each side) are passed as one.
+  enum class Aim : unsigned char { nearest, silhouette };
+  Aim aim = Aim::silhouette;
+  /// silhouette: the clearance a gap between two obstacles must leave on each side of the
+  /// UAV to be flown through, ft.
+  double gap_clearance = 25.0;
+  /// silhouette: the side chosen for an obstacle is kept until the other side is cheaper by
+  /// this much turning, rad (no flip-flopping between the edges).
+  double side_hysteresis = 0.35;
+  /// The rules' heading change is multiplied by this before the command is saturated (the
+  /// turn authority: 1 = Table 2's singletons as they are), >= 1.
+  double turn_gain = 2.0;
   /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
   void validate(std::string_view where = "avoider") const;
 };
@@ -43,7 +63,7 @@ struct AvoiderParams {
 /// combined decision takes the lowest speed and the inverse-square-distance weighted mean of
 /// the heading changes (docs/uav.md, "Several obstacles"). The avoider remembers, per
 /// obstacle, the side it chose (see AvoiderParams::head_on_band); reset() forgets.
-class Avoider {
+class Avoider final : public AvoidancePolicy {
  public:
   /// Throws uav::Error when the engine lacks d, alpha, v or dtheta, or `params` is invalid.
   Avoider(std::shared_ptr<const fuzzy::Engine> engine, const AvoiderParams& params = {});
@@ -68,8 +88,16 @@ class Avoider {
   /// Whether the obstacle of `detection` moves toward the UAV (its velocity has a component
   /// against the line of sight heading + alpha); false for a static one.
   [[nodiscard]] static bool closing(const Detection& detection, double heading) noexcept;
+  /// The combined decision for a Situation: with Aim::nearest the same as
+  /// decide(detections, velocity, course); with Aim::silhouette the silhouettes are grouped
+  /// and each group passed on one side (AvoiderParams::aim). Turn authority applied.
+  AvoidanceDecision decide(const Situation& situation) override;
   /// Forgets the chosen sides.
-  void reset() noexcept;
+  void reset() noexcept override;
+  [[nodiscard]] std::unique_ptr<AvoidancePolicy> clone() const override {
+    return std::make_unique<Avoider>(*this);
+  }
+  [[nodiscard]] const char* kind() const noexcept override { return "fuzzy"; }
 
   [[nodiscard]] const fuzzy::Engine& engine() const noexcept { return *engine_; }
   [[nodiscard]] const AvoiderParams& params() const noexcept { return params_; }
@@ -79,6 +107,14 @@ class Avoider {
   AvoiderParams params_;
   std::size_t d_ = 0, alpha_ = 0, v_ = 0, dtheta_ = 0;
   std::vector<signed char> side_;  // per obstacle index: 0 unknown, +1 left, -1 right
+  struct Group {
+    double left = 0.0, right = 0.0, d = 0.0;  // the merged silhouette, the nearest distance
+    std::size_t first = 0;                    // the detection of the nearest member
+    bool closing = false;
+  };
+  std::vector<Group> groups_;        // scratch of decide(Situation)
+  std::vector<std::size_t> order_;   // scratch: detections sorted by right edge
+  std::vector<RelativeView> views_;  // scratch: per detection
 };
 
 }  // namespace uav

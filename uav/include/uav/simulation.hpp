@@ -2,11 +2,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include <uav/arbiter.hpp>
+#include <uav/avoidance.hpp>
 #include <uav/avoider.hpp>
 #include <uav/dynamics.hpp>
 #include <uav/obstacle.hpp>
@@ -18,15 +21,6 @@ namespace uav {
 
 /// Which vehicle model a scenario flies.
 enum class VehicleModel { paper, unicycle };
-
-/// Who is in control at a sample (docs/uav.md, "Arbitration").
-enum class Mode : std::uint8_t {
-  track,   ///< the tracker, on the path (|cross-track| <= rejoin_tolerance or never left)
-  avoid,   ///< the fuzzy avoider
-  rejoin,  ///< the tracker, bringing the UAV back after an avoidance
-};
-/// "track", "avoid", "rejoin".
-[[nodiscard]] const char* to_string(Mode mode) noexcept;
 
 /// Everything a scenario file describes (docs/uav-scenarios.md).
 struct ScenarioSpec {
@@ -86,12 +80,18 @@ struct Metrics {
   double cross_track_max = 0.0;    ///< ft, max |cross-track|
   double path_length_ratio = 0.0;  ///< distance flown / path length
   std::optional<double> time_to_rejoin;  ///< s, longest end-of-avoidance-to-rejoined time
-  bool rejoined = true;                  ///< every avoidance was followed by a rejoin
-  std::optional<double> arrival_time;    ///< s, first time within arrival_radius of the end
-  double time_avoiding = 0.0;            ///< s in avoid mode
-  std::size_t mode_switches = 0;         ///< changes of mode (chattering shows here)
-  std::size_t avoidances = 0;            ///< episodes
-  double duration = 0.0;                 ///< s simulated
+  /// Every avoidance was followed by a rejoin; an avoidance the run ended in by arriving
+  /// (still rejoining when it reached the end) counts as not applicable, not as failed.
+  bool rejoined = true;
+  /// s, the first sample whose control point (the tracker's look-ahead point for the unicycle,
+  /// the UAV itself for the paper model) is within arrival_radius of the path's end, near the
+  /// end along the path too. The control point is what the tracker drives onto the end, so
+  /// arrival is reachable whatever the look-ahead distance.
+  std::optional<double> arrival_time;
+  double time_avoiding = 0.0;     ///< s in avoid mode
+  std::size_t mode_switches = 0;  ///< changes of mode (chattering shows here)
+  std::size_t avoidances = 0;     ///< episodes
+  double duration = 0.0;          ///< s simulated
 };
 
 /// A finished run.
@@ -116,13 +116,17 @@ class Simulation {
   /// The same with an avoider built elsewhere: spec.rulebase is ignored and spec.avoider is
   /// replaced by avoider.params(), which then govern the hand-over as well.
   Simulation(ScenarioSpec spec, Avoider avoider);
+  /// The same with any avoidance policy (a copy is taken with clone()); spec.avoider governs
+  /// the hand-over, spec.rulebase is ignored.
+  Simulation(ScenarioSpec spec, const AvoidancePolicy& policy);
 
   /// Runs from the initial state to the end; each call starts afresh.
   [[nodiscard]] Result run();
 
   [[nodiscard]] const ScenarioSpec& spec() const noexcept { return spec_; }
   [[nodiscard]] const Path& path() const noexcept { return path_; }
-  [[nodiscard]] const Avoider& avoider() const noexcept { return avoider_; }
+  /// The avoidance policy the run uses.
+  [[nodiscard]] const AvoidancePolicy& policy() const noexcept { return *policy_; }
 
  private:
   /// The tracker's command `u`, unless it would turn the UAV toward an obstacle point nearer
@@ -134,8 +138,15 @@ class Simulation {
   ScenarioSpec spec_;
   Path path_;
   Tracker tracker_;
-  Avoider avoider_;
+  std::unique_ptr<AvoidancePolicy> policy_;
 };
+
+/// Whether a run passes `uav-sim --check`: no collision, the clearance kept (at least the
+/// safety radius), arrived, and rejoined after every avoidance that did not end in arrival.
+[[nodiscard]] bool passed(const ScenarioSpec& spec, const Metrics& metrics) noexcept;
+
+/// "paper", "unicycle".
+[[nodiscard]] const char* to_string(VehicleModel model) noexcept;
 
 /// The metrics of `samples` (and the episodes) for a scenario; used by run() and by tests.
 [[nodiscard]] Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
