@@ -3,6 +3,7 @@ add_library(fuzzynav_uav
   src/dynamics.cpp
   src/obstacle.cpp
   src/path.cpp
+  src/potential_field.cpp
   src/report.cpp
   src/scenario.cpp
   src/sensor.cpp
