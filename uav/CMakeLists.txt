@@ -9,6 +9,7 @@ add_library(fuzzynav_uav
   src/sensor.cpp
   src/simulation.cpp
   src/tracker.cpp
+  src/velocity_obstacle.cpp
 )
 add_library(fuzzynav::uav ALIAS fuzzynav_uav)
 set_target_properties(fuzzynav_uav PROPERTIES

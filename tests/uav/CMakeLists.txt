@@ -7,11 +7,13 @@ fuzzynav_add_test(test_obstacle test_obstacle.cpp LIBS ${libs})
 fuzzynav_add_test(test_sensor test_sensor.cpp LIBS ${libs})
 fuzzynav_add_test(test_uav_rulebase test_uav_rulebase.cpp LIBS ${libs})
 fuzzynav_add_test(test_potential_field test_potential_field.cpp LIBS ${libs})
+fuzzynav_add_test(test_velocity_obstacle test_velocity_obstacle.cpp LIBS ${libs})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # test_sensor counts allocations with a replaced operator new/delete (malloc/free);
   # GCC sees only the new/free pair once inlined.
   target_compile_options(test_sensor PRIVATE -Wno-mismatched-new-delete)
   target_compile_options(test_potential_field PRIVATE -Wno-mismatched-new-delete)
+  target_compile_options(test_velocity_obstacle PRIVATE -Wno-mismatched-new-delete)
 endif()
 fuzzynav_add_test(test_report test_report.cpp LIBS ${libs} nlohmann_json::nlohmann_json)
 fuzzynav_add_test(test_avoider test_avoider.cpp LIBS ${libs})

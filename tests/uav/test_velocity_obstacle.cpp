@@ -1,0 +1,410 @@
+// The velocity-obstacle baseline: its settings' validation, the cone's edge chosen for a
+// circle dead ahead, the preferred velocity kept when outside every cone, the cone shifted by
+// the obstacle's velocity, the half-plane case, the fallback when nothing is admissible, the
+// side memory, invalid detections, determinism, clone independence and no allocation in
+// decide(). The detections are computed here from the geometry of circles (nearest point,
+// tangent points), independently of the sensor; the collision checks of chosen velocities
+// use the exact circle.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <uav/velocity_obstacle.hpp>
+
+namespace {
+
+std::atomic<long> g_allocations{0};
+
+}  // namespace
+
+// Counts allocations so a test can check that decide() makes none once warmed up.
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+constexpr double k_pi = std::numbers::pi;
+constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double k_speed = 60.0;   // path speed, ft/s
+constexpr double k_safety = 10.0;  // ft
+constexpr double k_degree = k_pi / 180.0;
+
+struct Circle {
+  uav::Vec2 centre;
+  double radius = 0.0;
+  uav::Vec2 velocity = uav::Vec2::Zero();
+};
+
+// What a sensor at `p` looking along `course` sees of `c`: nearest point and tangent points.
+uav::Detection see(std::size_t index, const Circle& c, const uav::Vec2& p, double course) {
+  const uav::Vec2 to = c.centre - p;
+  const double dist = to.norm();
+  const double bearing = std::atan2(to.y(), to.x());
+  const double half = std::asin(std::min(1.0, c.radius / dist));
+  const double tangent = std::sqrt(std::max(0.0, dist * dist - c.radius * c.radius));
+  uav::Detection det;
+  det.obstacle = index;
+  det.d = dist - c.radius;
+  det.alpha = uav::wrap_angle(bearing - course);
+  det.point = p + to / dist * det.d;
+  det.velocity = c.velocity;
+  det.left_alpha = det.alpha + half;
+  det.right_alpha = det.alpha - half;
+  det.left_point = p + tangent * uav::Vec2(std::cos(bearing + half), std::sin(bearing + half));
+  det.right_point = p + tangent * uav::Vec2(std::cos(bearing - half), std::sin(bearing - half));
+  return det;
+}
+
+// A UAV at `p` flying `course` next to the path y = 0 (travelled toward +x).
+uav::Situation situation(const uav::Vec2& p, double course,
+                         const std::vector<uav::Detection>& dets) {
+  uav::Situation s;
+  s.position = p;
+  s.course = course;
+  s.velocity = k_speed * uav::Vec2(std::cos(course), std::sin(course));
+  s.detections = dets;
+  s.path_point = uav::Vec2(p.x(), 0.0);
+  s.path_tangent = uav::Vec2::UnitX();
+  s.cross_track = p.y();
+  s.path_speed = k_speed;
+  s.safety_radius = k_safety;
+  return s;
+}
+
+// The commanded velocity, world frame.
+uav::Vec2 velocity_of(const uav::AvoidanceDecision& r, double course) {
+  return r.speed *
+         uav::Vec2(std::cos(course + r.heading_change), std::sin(course + r.heading_change));
+}
+
+// Whether a UAV at `p` with velocity `v` comes within `clearance` of circle `c` (moving with
+// its velocity) within `horizon` seconds: the exact quadratic.
+bool hits(const uav::Vec2& p, const uav::Vec2& v, const Circle& c, double clearance,
+          double horizon) {
+  const uav::Vec2 w = v - c.velocity;
+  const uav::Vec2 m = p - c.centre;
+  const double rr = (c.radius + clearance) * (c.radius + clearance);
+  const double a = w.squaredNorm(), b = 2.0 * w.dot(m), cc = m.squaredNorm() - rr;
+  if (cc <= 0.0) return true;
+  const double disc = b * b - 4.0 * a * cc;
+  if (a == 0.0 || disc < 0.0) return false;
+  const double t = (-b - std::sqrt(disc)) / (2.0 * a);
+  return t >= 0.0 && t <= horizon;
+}
+
+std::string message_of(const uav::VelocityObstacleParams& p) {
+  try {
+    p.validate();
+  } catch (const uav::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(VelocityObstacle, ValidateNamesTheFieldAndValue) {
+  const auto bad = [](auto set) {
+    uav::VelocityObstacleParams p;
+    set(p);
+    return message_of(p);
+  };
+  EXPECT_EQ(message_of({}), "");
+  EXPECT_EQ(bad([](auto& p) { p.horizon = 0.0; }),
+            "velocity-obstacle/horizon: must be finite and > 0, got 0");
+  EXPECT_EQ(bad([](auto& p) { p.speed_levels = 0; }),
+            "velocity-obstacle/speed_levels: must be in [1, 64], got 0");
+  EXPECT_EQ(bad([](auto& p) { p.margin = k_nan; }),
+            "velocity-obstacle/margin: must be finite and >= 0, got nan");
+  EXPECT_EQ(bad([](auto& p) { p.speed_high = 0.25; }),
+            "velocity-obstacle/speed_high: must be finite and >= speed_low, got 0.25");
+  EXPECT_NE(bad([](auto& p) { p.heading_resolution = 0.0; }).find("/heading_resolution"),
+            std::string::npos);
+  EXPECT_NE(bad([](auto& p) { p.carrot_distance = -1.0; }).find("/carrot_distance"),
+            std::string::npos);
+  EXPECT_NE(bad([](auto& p) { p.speed_low = -1.0; }).find("/speed_low"), std::string::npos);
+  EXPECT_NE(bad([](auto& p) { p.side_penalty = -1.0; }).find("/side_penalty"), std::string::npos);
+  uav::VelocityObstacleParams p;
+  p.horizon = -1.0;
+  EXPECT_THROW(uav::VelocityObstacleAvoider{p}, uav::Error);
+  try {
+    p.validate("/avoider");
+    FAIL() << "no throw";
+  } catch (const uav::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "/avoider/horizon: must be finite and > 0, got -1");
+  }
+}
+
+TEST(VelocityObstacle, NoDetectionsIsNotADecision) {
+  uav::VelocityObstacleAvoider a;
+  EXPECT_FALSE(a.decide(situation({0, 0}, 0.0, {})).valid);
+  EXPECT_STREQ(a.kind(), "velocity-obstacle");
+}
+
+TEST(VelocityObstacle, StaticCircleDeadAheadGivesTheConesEdge) {
+  const Circle c{{100.0, 0.0}, 30.0};
+  const std::vector<uav::Detection> dets = {see(0, c, {0, 0}, 0.0)};
+  uav::VelocityObstacleAvoider a;
+  const auto r = a.decide(situation({0, 0}, 0.0, dets));
+  ASSERT_TRUE(r.valid);
+  const double r_inflated = c.radius + k_safety + a.params().margin;
+  const double edge = std::asin(r_inflated / c.centre.norm());  // 26.74 degrees
+  EXPECT_LT(r.heading_change, 0.0);                             // the exact tie goes right
+  EXPECT_NEAR(-r.heading_change, edge, a.params().heading_resolution);
+  EXPECT_EQ(r.speed, k_speed);  // the edge at the path speed is nearest the preferred one
+  EXPECT_EQ(a.side(0), -1);
+  // Safe with the safety radius (the margin absorbs the grid and the silhouette's inflation).
+  EXPECT_FALSE(hits({0, 0}, velocity_of(r, 0.0), c, k_safety, 1e9));
+
+  // A finer grid lands nearer the edge.
+  uav::VelocityObstacleParams fine;
+  fine.heading_resolution = 0.25 * k_degree;
+  uav::VelocityObstacleAvoider b(fine);
+  const auto rf = b.decide(situation({0, 0}, 0.0, dets));
+  EXPECT_NEAR(-rf.heading_change, edge, 0.25 * k_degree + 0.3 * k_degree);
+  EXPECT_LT(std::abs(-rf.heading_change - edge), std::abs(-r.heading_change - edge) + 1e-12);
+}
+
+TEST(VelocityObstacle, PreferredVelocityOutsideTheConesIsKept) {
+  // On the path, an obstacle well to the left: straight on at the path speed.
+  const std::vector<uav::Detection> left = {see(0, Circle{{100.0, 60.0}, 20.0}, {0, 0}, 0.0)};
+  uav::VelocityObstacleAvoider a;
+  const auto r = a.decide(situation({0, 0}, 0.0, left));
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.heading_change, 0.0);
+  EXPECT_EQ(r.speed, k_speed);
+  EXPECT_EQ(a.side(0), 0);  // nothing was avoided
+
+  // 20 ft left of the path: the preferred velocity points at the carrot 100 ft ahead on the
+  // path, off the grid; it is kept exactly.
+  const uav::Vec2 p(0.0, 20.0);
+  const std::vector<uav::Detection> far = {see(0, Circle{{60.0, 120.0}, 20.0}, p, 0.0)};
+  const auto r2 = uav::VelocityObstacleAvoider{}.decide(situation(p, 0.0, far));
+  ASSERT_TRUE(r2.valid);
+  EXPECT_NEAR(r2.heading_change, std::atan2(-20.0, 100.0), 1e-12);
+  EXPECT_EQ(r2.speed, k_speed);
+}
+
+TEST(VelocityObstacle, MovingObstacleShiftsTheCone) {
+  // Ahead-left, static: the path's velocity passes in front of it.
+  Circle c{{150.0, 60.0}, 20.0};
+  const std::vector<uav::Detection> still = {see(0, c, {0, 0}, 0.0)};
+  ASSERT_FALSE(hits({0, 0}, {k_speed, 0.0}, c, k_safety, 10.0));
+  const auto r_still = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, still));
+  ASSERT_TRUE(r_still.valid);
+  EXPECT_EQ(r_still.heading_change, 0.0);
+  EXPECT_EQ(r_still.speed, k_speed);
+
+  // The same obstacle moving toward the path at 30 ft/s: the same velocity would collide.
+  c.velocity = uav::Vec2(0.0, -30.0);
+  ASSERT_TRUE(hits({0, 0}, {k_speed, 0.0}, c, k_safety, 10.0));
+  const std::vector<uav::Detection> moving = {see(0, c, {0, 0}, 0.0)};
+  const auto r_moving = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, moving));
+  ASSERT_TRUE(r_moving.valid);
+  EXPECT_FALSE(r_moving.heading_change == 0.0 && r_moving.speed == k_speed);
+  EXPECT_FALSE(hits({0, 0}, velocity_of(r_moving, 0.0), c, k_safety, 10.0));
+}
+
+TEST(VelocityObstacle, BeyondTheHorizonIsAdmissible) {
+  // Dead ahead but 20 s away at the path speed: admissible with the 10 s horizon.
+  const Circle c{{1230.0, 0.0}, 30.0};
+  const std::vector<uav::Detection> dets = {see(0, c, {0, 0}, 0.0)};
+  const auto r = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, dets));
+  EXPECT_EQ(r.heading_change, 0.0);
+  EXPECT_EQ(r.speed, k_speed);
+  uav::VelocityObstacleParams longer;
+  longer.horizon = 30.0;
+  const auto r2 = uav::VelocityObstacleAvoider{longer}.decide(situation({0, 0}, 0.0, dets));
+  EXPECT_NE(r2.heading_change, 0.0);
+}
+
+TEST(VelocityObstacle, WithinTheInflatedRadiusAnyApproachCollides) {
+  // d = 12 ft < safety + margin = 15 ft, dead ahead: the half plane ahead is refused; the
+  // perpendicular (right, on the exact tie) is admissible.
+  const std::vector<uav::Detection> dets = {see(0, Circle{{42.0, 0.0}, 30.0}, {0, 0}, 0.0)};
+  const auto r = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, dets));
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.heading_change, -k_pi / 2.0, 1e-12);
+  // With a smaller turn authority nothing is admissible: the least approaching velocity, at
+  // the end of the window (on the right), wins.
+  uav::Situation s = situation({0, 0}, 0.0, dets);
+  s.limits.heading_step_max = 1.0;
+  const auto r2 = uav::VelocityObstacleAvoider{}.decide(s);
+  ASSERT_TRUE(r2.valid);
+  EXPECT_EQ(r2.heading_change, -1.0);
+}
+
+TEST(VelocityObstacle, NothingAdmissibleTakesTheLatestCollision) {
+  // A large circle 40 ft ahead, turns limited to 0.1 rad: every candidate collides within
+  // the horizon. The latest collision: the slowest speed, at the end of the window.
+  const std::vector<uav::Detection> dets = {see(0, Circle{{240.0, 0.0}, 200.0}, {0, 0}, 0.0)};
+  uav::Situation s = situation({0, 0}, 0.0, dets);
+  s.limits.heading_step_max = 0.1;
+  uav::VelocityObstacleAvoider a;
+  const auto r = a.decide(s);
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.speed, 0.5 * k_speed);
+  EXPECT_NEAR(std::abs(r.heading_change), 0.1, 1e-12);
+  EXPECT_EQ(a.side(0), 0);  // no side was passed
+  // The speed limits clip the candidates.
+  s.limits.speed_min = 40.0;
+  EXPECT_EQ(uav::VelocityObstacleAvoider{}.decide(s).speed, 40.0);
+}
+
+TEST(VelocityObstacle, SideMemoryKeepsTheSideChosen) {
+  // Centre 2 ft right of the path: a fresh avoider passes left, the shorter way round.
+  const std::vector<uav::Detection> right_of_path = {
+      see(0, Circle{{100.0, -2.0}, 30.0}, {0, 0}, 0.0)};
+  const auto fresh = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, right_of_path));
+  EXPECT_GT(fresh.heading_change, 0.0);
+  // One that has chosen right for the same obstacle (dead ahead a moment ago) keeps right.
+  uav::VelocityObstacleAvoider a;
+  const std::vector<uav::Detection> ahead = {see(0, Circle{{100.0, 0.0}, 30.0}, {0, 0}, 0.0)};
+  (void)a.decide(situation({0, 0}, 0.0, ahead));
+  ASSERT_EQ(a.side(0), -1);
+  EXPECT_LT(a.decide(situation({0, 0}, 0.0, right_of_path)).heading_change, 0.0);
+  // Without the penalty it switches; after reset() it chooses afresh.
+  uav::VelocityObstacleParams no_memory;
+  no_memory.side_penalty = 0.0;
+  uav::VelocityObstacleAvoider b(no_memory);
+  (void)b.decide(situation({0, 0}, 0.0, ahead));
+  EXPECT_GT(b.decide(situation({0, 0}, 0.0, right_of_path)).heading_change, 0.0);
+  a.reset();
+  EXPECT_EQ(a.side(0), 0);
+  EXPECT_GT(a.decide(situation({0, 0}, 0.0, right_of_path)).heading_change, 0.0);
+}
+
+TEST(VelocityObstacle, InvalidDetectionsAreSkipped) {
+  const uav::Detection good = see(1, Circle{{100.0, 5.0}, 30.0}, {0, 0}, 0.0);
+  uav::Detection nan_d = see(0, Circle{{50.0, -20.0}, 15.0}, {0, 0}, 0.0);
+  nan_d.d = k_nan;
+  uav::Detection nan_v = nan_d;
+  nan_v.d = 20.0;
+  nan_v.velocity.y() = k_nan;
+  uav::Detection nan_point = nan_v;
+  nan_point.velocity.y() = 0.0;
+  nan_point.point.x() = k_nan;
+
+  const std::vector<uav::Detection> only_good = {good};
+  const auto expected = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, only_good));
+  ASSERT_TRUE(expected.valid);
+  for (const uav::Detection& bad : {nan_d, nan_v, nan_point}) {
+    uav::VelocityObstacleAvoider a;
+    const std::vector<uav::Detection> dets = {bad, good};
+    const auto r = a.decide(situation({0, 0}, 0.0, dets));
+    ASSERT_TRUE(r.valid);
+    EXPECT_EQ(r.heading_change, expected.heading_change);
+    EXPECT_EQ(r.speed, expected.speed);
+    EXPECT_EQ(r.dominant, 1u);
+    const std::vector<uav::Detection> only_bad = {bad};
+    EXPECT_FALSE(uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, only_bad)).valid);
+  }
+  // A broken silhouette falls back to the nearest point: still a finite decision.
+  uav::Detection no_silhouette = good;
+  no_silhouette.right_point.y() = k_nan;
+  const std::vector<uav::Detection> dets = {no_silhouette};
+  const auto r = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, dets));
+  ASSERT_TRUE(r.valid);
+  EXPECT_TRUE(std::isfinite(r.heading_change) && std::isfinite(r.speed));
+  uav::Situation s = situation({0, 0}, 0.0, only_good);
+  s.path_speed = k_nan;
+  EXPECT_FALSE(uav::VelocityObstacleAvoider{}.decide(s).valid);
+}
+
+// Flies a unicycle (heading rate = heading_change / 0.5 s, immediate speed) with the avoider
+// in control against circles; returns the decisions and the smallest clearance.
+struct Flight {
+  std::vector<double> headings, speeds;
+  double min_clearance = std::numeric_limits<double>::infinity();
+};
+Flight fly(uav::AvoidancePolicy& avoider, const std::vector<Circle>& circles, double seconds) {
+  constexpr double dt = 0.05;
+  uav::Vec2 p(0.0, 0.0);
+  double course = 0.0;
+  double speed = k_speed;
+  Flight f;
+  std::vector<Circle> now = circles;
+  std::vector<uav::Detection> dets;
+  for (double t = 0.0; t < seconds; t += dt) {
+    dets.clear();
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      const uav::Detection det = see(i, now[i], p, course);
+      if (det.d <= 150.0) dets.push_back(det);
+    }
+    const auto r = avoider.decide(situation(p, course, dets));
+    if (r.valid) {
+      course += r.heading_change * dt / 0.5;
+      speed = r.speed;
+      f.headings.push_back(r.heading_change);
+      f.speeds.push_back(r.speed);
+    } else {
+      course += uav::wrap_angle(std::atan2(-p.y(), 100.0) - course) * dt / 0.5;
+      speed = k_speed;
+    }
+    p += speed * dt * uav::Vec2(std::cos(course), std::sin(course));
+    for (Circle& c : now) {
+      c.centre += c.velocity * dt;
+      f.min_clearance = std::min(f.min_clearance, (p - c.centre).norm() - c.radius);
+    }
+  }
+  return f;
+}
+
+TEST(VelocityObstacle, ClosedLoopPassesWithClearanceAndIsDeterministic) {
+  const std::vector<Circle> circles = {{{300.0, 0.0}, 40.0}, {{500.0, 150.0}, 30.0, {0, -25}}};
+  uav::VelocityObstacleAvoider a;
+  uav::VelocityObstacleAvoider b;
+  const Flight fa = fly(a, circles, 20.0);
+  const Flight fb = fly(b, circles, 20.0);
+  EXPECT_GT(fa.min_clearance, k_safety);
+  EXPECT_FALSE(fa.headings.empty());
+  EXPECT_EQ(fa.headings, fb.headings);
+  EXPECT_EQ(fa.speeds, fb.speeds);
+  EXPECT_EQ(fa.min_clearance, fb.min_clearance);
+}
+
+TEST(VelocityObstacle, CloneIsIndependent) {
+  uav::VelocityObstacleAvoider a;
+  const std::vector<uav::Detection> ahead = {see(0, Circle{{100.0, 0.0}, 30.0}, {0, 0}, 0.0)};
+  (void)a.decide(situation({0, 0}, 0.0, ahead));
+  ASSERT_EQ(a.side(0), -1);
+  auto copy = a.clone();
+  auto* vo = dynamic_cast<uav::VelocityObstacleAvoider*>(copy.get());
+  ASSERT_NE(vo, nullptr);
+  EXPECT_STREQ(copy->kind(), "velocity-obstacle");
+  EXPECT_EQ(vo->side(0), -1);  // the memory is copied
+  copy->reset();
+  EXPECT_EQ(vo->side(0), 0);
+  EXPECT_EQ(a.side(0), -1);  // the original keeps its own
+  const std::vector<uav::Detection> right_of_path = {
+      see(0, Circle{{100.0, -2.0}, 30.0}, {0, 0}, 0.0)};
+  EXPECT_GT(copy->decide(situation({0, 0}, 0.0, right_of_path)).heading_change, 0.0);
+  EXPECT_LT(a.decide(situation({0, 0}, 0.0, right_of_path)).heading_change, 0.0);
+}
+
+TEST(VelocityObstacle, DecideDoesNotAllocateOnceWarm) {
+  const std::vector<uav::Detection> dets = {see(0, Circle{{100.0, 5.0}, 30.0}, {0, 0}, 0.0),
+                                            see(9, Circle{{60.0, -40.0}, 10.0}, {0, 0}, 0.0)};
+  uav::VelocityObstacleAvoider a;
+  (void)a.decide(situation({0, 0}, 0.0, dets));
+  const uav::Situation s = situation({1, 2}, 0.1, dets);
+  const long before = g_allocations.load();
+  double sum = 0.0;
+  for (int k = 0; k < 50; ++k) sum += a.decide(s).heading_change;
+  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+}  // namespace

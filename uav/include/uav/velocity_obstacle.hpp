@@ -1,0 +1,96 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <uav/avoidance.hpp>
+
+namespace uav {
+
+/// Settings of the velocity-obstacle avoider (docs/uav-baselines.md, "Velocity obstacle").
+/// Class invariant (validate()): every field finite; carrot_distance > 0, margin >= 0,
+/// horizon > 0, heading_resolution in [1e-3, 0.5], speed_levels in [1, 64],
+/// 0 <= speed_low <= speed_high, side_penalty >= 0.
+struct VelocityObstacleParams {
+  /// The preferred velocity points at the carrot, this far ahead of the UAV's projection on
+  /// the path along the path's tangent, at the path's speed, ft.
+  double carrot_distance = 100.0;
+  /// Added to the situation's safety radius to inflate every cone, ft.
+  double margin = 5.0;
+  /// A velocity whose collision would come later than this is admissible, s.
+  double horizon = 10.0;
+  /// Spacing of the candidate headings within +-heading_step_max of the course, rad.
+  double heading_resolution = 0.017453292519943295;  // 1 degree
+  /// Candidate speeds: this many levels evenly spaced from speed_low to speed_high times the
+  /// path speed (one level: speed_low), plus the path speed, all clipped to the limits.
+  int speed_levels = 5;
+  double speed_low = 0.5;   ///< fraction of the path speed
+  double speed_high = 1.5;  ///< fraction of the path speed
+  /// Once a cone has made the UAV pass an obstacle on one side, a velocity heading for the
+  /// other side of that obstacle counts as farther from the preferred velocity by
+  /// side_penalty * path_speed (hysteresis against switching sides), fraction of path speed.
+  double side_penalty = 0.2;
+  /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
+  void validate(std::string_view where = "velocity-obstacle") const;
+};
+
+/// A sampled velocity-obstacle avoider behind `AvoidancePolicy`.
+///
+/// Each detection gives a collision cone in relative-velocity space: apex at the UAV, edges
+/// at the silhouette bearings (left_alpha, right_alpha from the course) widened by
+/// asin(r / |edge point - UAV|), r = safety_radius + margin (the half plane toward the
+/// nearest point once d <= r), and translated by the obstacle's velocity: a velocity v
+/// collides when v - v_obstacle lies in the cone and the ray along it reaches the visible
+/// boundary (left point - nearest point - right point, inflated by r) within `horizon`.
+/// Candidates: headings course + k * heading_resolution within +-heading_step_max (and the
+/// window's ends and the preferred heading), times the speed levels. The decision is the
+/// admissible candidate nearest the preferred velocity (plus the side penalty); with none
+/// admissible, the one with the largest time to collision. Exact ties go to the rightmost
+/// heading, then the lower speed.
+class VelocityObstacleAvoider final : public AvoidancePolicy {
+ public:
+  /// Throws uav::Error when `params` is invalid.
+  explicit VelocityObstacleAvoider(const VelocityObstacleParams& params = {});
+
+  /// The chosen velocity as a speed and a heading change; valid when at least one detection
+  /// was usable (non-finite d, alpha, point or velocity: skipped). Never throws; allocates only
+  /// when a sweep has more detections, or an obstacle index is higher, than any before.
+  [[nodiscard]] AvoidanceDecision decide(const Situation& situation) override;
+  /// Forgets the sides passed.
+  void reset() noexcept override;
+  /// A copy with the same settings and the same side memory.
+  [[nodiscard]] std::unique_ptr<AvoidancePolicy> clone() const override;
+  /// "velocity-obstacle".
+  [[nodiscard]] const char* kind() const noexcept override { return "velocity-obstacle"; }
+
+  /// The side obstacle `obstacle` is being passed on: +1 its left, -1 its right, 0 none yet.
+  [[nodiscard]] int side(std::size_t obstacle) const noexcept;
+  [[nodiscard]] const VelocityObstacleParams& params() const noexcept { return params_; }
+
+ private:
+  // One obstacle's collision cone for a sweep, in world coordinates relative to the UAV.
+  struct Cone {
+    std::size_t obstacle = 0;   ///< Detection::obstacle
+    std::size_t detection = 0;  ///< index into Situation::detections
+    Vec2 velocity;              ///< the obstacle's velocity (the cone's translation), ft/s
+    Vec2 nearest, left, right;  ///< visible boundary points relative to the UAV, ft
+    double right_edge = 0.0;    ///< absolute angle of the cone's clockwise edge, rad
+    double span = 0.0;          ///< counter-clockwise angle from right_edge to the other edge
+    double bisector = 0.0;      ///< right_edge + span / 2
+    double clearance = 0.0;     ///< d - r, ft (<= 0: the half plane case)
+    double radius = 0.0;        ///< r = safety_radius + margin, ft
+  };
+
+  // When a velocity w relative to the obstacle of `cone` reaches its inflated visible
+  // boundary, s; +inf when it does not (outside the cone, or w = 0); in the half plane case
+  // (within r of the boundary) minus the cosine of the angle between w and the nearest point.
+  [[nodiscard]] static double collision_time(const Cone& cone, const Vec2& w) noexcept;
+
+  VelocityObstacleParams params_;
+  std::vector<Cone> cones_;        // this sweep's cones, capacity kept between sweeps
+  std::vector<signed char> side_;  // per obstacle index: 0 none, +1 left, -1 right
+};
+
+}  // namespace uav
