@@ -10,11 +10,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <new>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -152,6 +152,7 @@ TEST(PotentialField, SymmetricObstacleDeadAheadIsALocalMinimumWithoutTheVortex) 
 struct Flight {
   double min_clearance = std::numeric_limits<double>::infinity();  // to the circle, ft
   double max_abs_y = 0.0;
+  double min_y = 0.0;
   double final_x = 0.0;
   double moved_last_5s = 0.0;
 };
@@ -185,6 +186,7 @@ Flight fly(uav::AvoidancePolicy& avoider, const Circle& c, double seconds) {
     p += speed * dt * uav::Vec2(std::cos(course), std::sin(course));
     f.min_clearance = std::min(f.min_clearance, (p - c.centre).norm() - c.radius);
     f.max_abs_y = std::max(f.max_abs_y, std::abs(p.y()));
+    f.min_y = std::min(f.min_y, p.y());
     if (k == steps - static_cast<int>(5.0 / dt)) at_5s_before_end = p;
   }
   f.final_x = p.x();
@@ -207,9 +209,8 @@ TEST(PotentialField, VortexEscapesTheLocalMinimumInClosedLoop) {
   const Flight passed = fly(with_vortex, c, 40.0);
   EXPECT_GT(passed.final_x, c.centre.x() + c.radius + 50.0);  // went round and beyond
   EXPECT_GT(passed.max_abs_y, c.radius);
+  EXPECT_LT(passed.min_y, -c.radius);  // on the right: the exact tie
   EXPECT_GT(passed.min_clearance, k_safety);
-  std::printf("stuck: x %.1f clearance %.1f; passed: clearance %.1f max |y| %.1f\n", stuck.final_x,
-              stuck.min_clearance, passed.min_clearance, passed.max_abs_y);
 }
 
 TEST(PotentialField, SideIsTheSilhouetteEdgeNearerTheDesiredDirection) {
@@ -345,6 +346,19 @@ TEST(PotentialField, InvalidDetectionsAreSkipped) {
   const auto r = uav::PotentialFieldAvoider{}.decide(situation({0, 0}, 0.0, dets));
   ASSERT_TRUE(r.valid);
   EXPECT_TRUE(std::isfinite(r.heading_change));
+  // Without a silhouette the nearest point decides the side: a hair left of the nose, pass
+  // on its right; a hair right, on its left.
+  for (const double alpha : {0.02, -0.02}) {
+    uav::Detection point_only;
+    point_only.d = 40.0;
+    point_only.alpha = alpha;
+    point_only.point = 40.0 * uav::Vec2(std::cos(alpha), std::sin(alpha));
+    point_only.left_alpha = point_only.right_alpha = 0.0;  // what a sensor without one leaves
+    const std::vector<uav::Detection> one = {point_only};
+    uav::PotentialFieldAvoider a;
+    (void)a.decide(situation({0, 0}, 0.0, one));
+    EXPECT_EQ(a.side(0), alpha > 0.0 ? -1 : 1) << alpha;
+  }
   // A NaN situation is no decision.
   uav::Situation s = situation({0, 0}, 0.0, only_good);
   s.course = k_nan;
@@ -385,6 +399,65 @@ TEST(PotentialField, DecideDoesNotAllocateOnceWarm) {
   for (int k = 0; k < 100; ++k) sum += a.decide(s).heading_change;
   EXPECT_EQ(g_allocations.load(), before);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// Random sweeps, with NaN, infinite, negative, huge and inconsistent fields mixed in (fixed
+// seed): decide() never throws, and a valid decision is finite and within the limits.
+TEST(PotentialField, RandomSituationsGiveFiniteCommandsWithinTheLimits) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double specials[] = {k_nan, std::numeric_limits<double>::infinity(), -1.0, 1e308, 0.0};
+  const auto value = [&](double lo, double hi) {
+    return unit(rng) < 0.05 ? specials[rng() % 5] : lo + (hi - lo) * unit(rng);
+  };
+  const auto vec = [&](double lo, double hi) { return uav::Vec2(value(lo, hi), value(lo, hi)); };
+  uav::PotentialFieldAvoider a;
+  std::vector<uav::Detection> dets;
+  int valid = 0;
+  for (int k = 0; k < 3000; ++k) {
+    dets.clear();
+    const uav::Vec2 p = vec(-500.0, 500.0);
+    const double course = value(-4.0, 4.0);
+    const auto n = static_cast<std::size_t>(rng() % 5);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (unit(rng) < 0.5) {
+        Circle c{p + vec(-200.0, 200.0), value(1.0, 80.0), vec(-40.0, 40.0)};
+        if (std::isfinite(c.centre.x()) && (c.centre - p).norm() > c.radius) {
+          dets.push_back(see(rng() % 20, c, p, course));
+          continue;
+        }
+      }
+      uav::Detection det;
+      det.obstacle = rng() % 20;
+      det.d = value(0.0, 200.0);
+      det.alpha = value(-4.0, 4.0);
+      det.point = vec(-700.0, 700.0);
+      det.velocity = vec(-50.0, 50.0);
+      det.left_alpha = value(-4.0, 4.0);
+      det.right_alpha = value(-4.0, 4.0);
+      det.left_point = vec(-700.0, 700.0);
+      det.right_point = vec(-700.0, 700.0);
+      dets.push_back(det);
+    }
+    uav::Situation s = situation(p, course, dets);
+    s.path_point = vec(-500.0, 500.0);
+    s.path_tangent = vec(-1.0, 1.0);
+    s.path_speed = value(0.0, 100.0);
+    s.safety_radius = value(0.0, 30.0);
+    s.limits.speed_min = 10.0 * unit(rng);
+    s.limits.speed_max = 60.0 + 90.0 * unit(rng);
+    s.limits.heading_step_max = 0.05 + 3.0 * unit(rng);
+    if (k % 2 == 0) a.reset();
+    const uav::AvoidanceDecision r = a.decide(s);
+    if (!r.valid) continue;
+    ++valid;
+    ASSERT_TRUE(std::isfinite(r.speed) && std::isfinite(r.heading_change)) << k;
+    ASSERT_LE(std::abs(r.heading_change), s.limits.heading_step_max) << k;
+    ASSERT_GE(r.speed, s.limits.speed_min) << k;
+    ASSERT_LE(r.speed, s.limits.speed_max) << k;
+    ASSERT_LT(r.dominant, dets.size()) << k;
+  }
+  EXPECT_GT(valid, 1000);
 }
 
 }  // namespace

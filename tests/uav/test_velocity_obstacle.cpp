@@ -15,6 +15,7 @@
 #include <limits>
 #include <new>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -405,6 +406,65 @@ TEST(VelocityObstacle, DecideDoesNotAllocateOnceWarm) {
   for (int k = 0; k < 50; ++k) sum += a.decide(s).heading_change;
   EXPECT_EQ(g_allocations.load(), before);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// Random sweeps, with NaN, infinite, negative, huge and inconsistent fields mixed in (fixed
+// seed): decide() never throws, and a valid decision is finite and within the limits.
+TEST(VelocityObstacle, RandomSituationsGiveFiniteCommandsWithinTheLimits) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double specials[] = {k_nan, std::numeric_limits<double>::infinity(), -1.0, 1e308, 0.0};
+  const auto value = [&](double lo, double hi) {
+    return unit(rng) < 0.05 ? specials[rng() % 5] : lo + (hi - lo) * unit(rng);
+  };
+  const auto vec = [&](double lo, double hi) { return uav::Vec2(value(lo, hi), value(lo, hi)); };
+  uav::VelocityObstacleAvoider a;
+  std::vector<uav::Detection> dets;
+  int valid = 0;
+  for (int k = 0; k < 3000; ++k) {
+    dets.clear();
+    const uav::Vec2 p = vec(-500.0, 500.0);
+    const double course = value(-4.0, 4.0);
+    const auto n = static_cast<std::size_t>(rng() % 5);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (unit(rng) < 0.5) {
+        Circle c{p + vec(-200.0, 200.0), value(1.0, 80.0), vec(-40.0, 40.0)};
+        if (std::isfinite(c.centre.x()) && (c.centre - p).norm() > c.radius) {
+          dets.push_back(see(rng() % 20, c, p, course));
+          continue;
+        }
+      }
+      uav::Detection det;
+      det.obstacle = rng() % 20;
+      det.d = value(0.0, 200.0);
+      det.alpha = value(-4.0, 4.0);
+      det.point = vec(-700.0, 700.0);
+      det.velocity = vec(-50.0, 50.0);
+      det.left_alpha = value(-4.0, 4.0);
+      det.right_alpha = value(-4.0, 4.0);
+      det.left_point = vec(-700.0, 700.0);
+      det.right_point = vec(-700.0, 700.0);
+      dets.push_back(det);
+    }
+    uav::Situation s = situation(p, course, dets);
+    s.path_point = vec(-500.0, 500.0);
+    s.path_tangent = vec(-1.0, 1.0);
+    s.path_speed = value(0.0, 100.0);
+    s.safety_radius = value(0.0, 30.0);
+    s.limits.speed_min = 10.0 * unit(rng);
+    s.limits.speed_max = 60.0 + 90.0 * unit(rng);
+    s.limits.heading_step_max = 0.05 + 3.0 * unit(rng);
+    if (k % 2 == 0) a.reset();
+    const uav::AvoidanceDecision r = a.decide(s);
+    if (!r.valid) continue;
+    ++valid;
+    ASSERT_TRUE(std::isfinite(r.speed) && std::isfinite(r.heading_change)) << k;
+    ASSERT_LE(std::abs(r.heading_change), s.limits.heading_step_max) << k;
+    ASSERT_GE(r.speed, s.limits.speed_min) << k;
+    ASSERT_LE(r.speed, s.limits.speed_max) << k;
+    ASSERT_LT(r.dominant, dets.size()) << k;
+  }
+  EXPECT_GT(valid, 1000);
 }
 
 }  // namespace

@@ -37,12 +37,16 @@ bool usable(const Detection& det) noexcept {
 
 /// +1 (pass on the obstacle's left) or -1 (its right): the side whose silhouette edge is
 /// nearer the bearing `desired` (from the course); an exact tie passes on the right.
+/// Without a silhouette (non-finite, or not right < left) the nearest point stands for the
+/// obstacle: pass on the side of it where the desired bearing is.
 signed char choose_side(const Detection& det, double desired) noexcept {
-  double left = det.left_alpha;
-  double right = det.right_alpha;
-  if (!(std::isfinite(left) && std::isfinite(right) && right < left)) left = right = det.alpha;
+  const double left = det.left_alpha;
+  const double right = det.right_alpha;
   // The silhouette's bearings are unwrapped about alpha; so is the desired bearing.
   const double beta = det.alpha + wrap_angle(desired - det.alpha);
+  if (!(std::isfinite(left) && std::isfinite(right) && right < left)) {
+    return beta > det.alpha ? 1 : -1;
+  }
   return std::abs(left - beta) < std::abs(beta - right) ? 1 : -1;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <numbers>
 #include <string_view>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct VelocityObstacleParams {
   /// A velocity whose collision would come later than this is admissible, s.
   double horizon = 10.0;
   /// Spacing of the candidate headings within +-heading_step_max of the course, rad.
-  double heading_resolution = 0.017453292519943295;  // 1 degree
+  double heading_resolution = std::numbers::pi / 180.0;  // 1 degree
   /// Candidate speeds: this many levels evenly spaced from speed_low to speed_high times the
   /// path speed (one level: speed_low), plus the path speed, all clipped to the limits.
   int speed_levels = 5;
