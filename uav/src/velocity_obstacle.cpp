@@ -63,6 +63,14 @@ double ray_capsule(const Vec2& w, const Vec2& a, const Vec2& b, double r) noexce
   return best;
 }
 
+/// Distance from the origin to segment [a, b].
+double segment_distance(const Vec2& a, const Vec2& b) noexcept {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp(-a.dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + u * ab).norm();
+}
+
 }  // namespace
 
 void VelocityObstacleParams::validate(std::string_view where) const {
@@ -99,21 +107,34 @@ VelocityObstacleAvoider::VelocityObstacleAvoider(const VelocityObstacleParams& p
   side_.reserve(k_reserved_obstacles);
 }
 
-double VelocityObstacleAvoider::collision_time(const Cone& cone, const Vec2& w) noexcept {
+double VelocityObstacleAvoider::collision_time(const Cone& cone, const Vec2& w, double horizon,
+                                               bool exact) noexcept {
   if (w.x() == 0.0 && w.y() == 0.0) return k_inf;
   if (cone.clearance <= 0.0) {
     // The half plane: approaching the nearest point at all collides "now"; the more directly,
     // the earlier (-cos of the angle to it), so that with nothing admissible the least
     // approaching velocity has the latest time.
     const double n = cone.nearest.norm();
-    const double approach =
-        n > 0.0 ? w.dot(cone.nearest) / (w.norm() * n)
-                : w.dot(Vec2(std::cos(cone.bisector), std::sin(cone.bisector))) / w.norm();
+    const double approach = (n > 0.0 ? w.dot(cone.nearest) / n : w.dot(cone.axis)) / w.norm();
     return approach > 0.0 ? -approach : k_inf;
   }
-  double x = std::atan2(w.y(), w.x()) - cone.right_edge;
-  x -= 2.0 * k_pi * std::floor(x / (2.0 * k_pi));
-  if (x > cone.span) return k_inf;
+  if (cone.span < 2.0 * k_pi) {
+    const double ccw_of_right = cone.right_dir.x() * w.y() - cone.right_dir.y() * w.x();
+    const double cw_of_left = w.x() * cone.left_dir.y() - w.y() * cone.left_dir.x();
+    // A cone up to a half plane is the intersection of the two edges' half planes (and the
+    // side of the axis, for a degenerate zero span); a wider one is their union.
+    const bool inside = cone.span <= k_pi
+                            ? ccw_of_right >= 0.0 && cw_of_left >= 0.0 && w.dot(cone.axis) >= 0.0
+                            : ccw_of_right >= 0.0 || cw_of_left >= 0.0;
+    if (!inside) return k_inf;
+  }
+  if (!exact) {
+    // Bounds that decide against the horizon without the ray-cast: the inflated boundary is
+    // at least reach_min away, and a ray inside the cone meets it within reach_max.
+    const double speed = w.norm();
+    if (cone.reach_min > horizon * speed) return cone.reach_min / speed;
+    if (cone.reach_max <= horizon * speed) return cone.reach_max / speed;
+  }
   const double t = std::min(ray_capsule(w, cone.left, cone.nearest, cone.radius),
                             ray_capsule(w, cone.nearest, cone.right, cone.radius));
   // Inside the cone the ray meets the inflated boundary; should rounding say otherwise, the
@@ -157,19 +178,29 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
       left_alpha = right_alpha = det.alpha;
       c.left = c.right = c.nearest;
     }
+    double right_edge = 0.0;
     if (c.clearance <= 0.0) {
       // Within r of the boundary: every velocity toward it collides at once.
-      c.right_edge = s.course + det.alpha - k_pi / 2.0;
+      right_edge = s.course + det.alpha - k_pi / 2.0;
       c.span = k_pi;
     } else {
       const double left_d = c.left.norm();
       const double right_d = c.right.norm();
       const double widen_left = left_d > radius ? std::asin(radius / left_d) : k_pi / 2.0;
       const double widen_right = right_d > radius ? std::asin(radius / right_d) : k_pi / 2.0;
-      c.right_edge = s.course + right_alpha - widen_right;
-      c.span = std::min(2.0 * k_pi, left_alpha + widen_left - (right_alpha - widen_right));
+      const double right_from_course = right_alpha - widen_right;
+      right_edge = s.course + right_from_course;
+      c.span = std::min(2.0 * k_pi, left_alpha + widen_left - right_from_course);
     }
-    c.bisector = c.right_edge + c.span / 2.0;
+    const double left_edge = right_edge + c.span;
+    const double bisector = right_edge + c.span / 2.0;
+    c.right_dir = Vec2(std::cos(right_edge), std::sin(right_edge));
+    c.left_dir = Vec2(std::cos(left_edge), std::sin(left_edge));
+    c.axis = Vec2(std::cos(bisector), std::sin(bisector));
+    c.reach_min = std::min({segment_distance(c.left, c.nearest),
+                            segment_distance(c.nearest, c.right), det.d}) -
+                  radius;
+    c.reach_max = std::max({c.left.norm(), c.nearest.norm(), c.right.norm(), det.d});
     cones_.push_back(c);
   }
   if (cones_.empty()) return out;
@@ -199,7 +230,7 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
   double soonest = k_inf;
   double nearest_d = k_inf;
   for (const Cone& c : cones_) {
-    const double t = collision_time(c, preferred - c.velocity);
+    const double t = collision_time(c, preferred - c.velocity, p.horizon, true);
     const double d = s.detections[c.detection].d;
     if (t < soonest || (soonest == k_inf && t == k_inf && d < nearest_d)) {
       out.dominant = c.detection;
@@ -228,50 +259,80 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
   };
 
   const auto half = static_cast<long>(std::floor(step / p.heading_resolution));
-  const long heading_count = 2 * half + 4;  // the grid, both ends of the window, preferred
-  for (long j = 0; j < heading_count; ++j) {
-    double h = 0.0;
-    if (j == 0) {
-      h = -step;
-    } else if (j == heading_count - 2) {
-      h = step;
-    } else if (j == heading_count - 1) {
-      h = preferred_heading;
-    } else {
-      h = static_cast<double>(j - 1 - half) * p.heading_resolution;
-    }
-    const double hc = std::cos(h);
-    const double hs = std::sin(h);
-    const Vec2 unit(cs * hc - sn * hs, sn * hc + cs * hs);  // course + h, world frame
-    for (int level = 0; level <= p.speed_levels; ++level) {
-      double speed = path_speed;
-      if (level < p.speed_levels) {
-        const double f = p.speed_levels == 1
-                             ? 0.0
-                             : static_cast<double>(level) / static_cast<double>(p.speed_levels - 1);
-        speed = path_speed * (p.speed_low + (p.speed_high - p.speed_low) * f);
+  // The order does not change the result (better() is a total order on distinct candidates)
+  // but makes the pruning bite early: the preferred heading, then the grid outward from it
+  // (right before left), then the window's two ends.
+  const double preferred_angle = std::atan2(preferred_course.y(), preferred_course.x());
+  const double preferred_norm = preferred_course.norm();
+  const auto nearest_k = std::clamp(
+      static_cast<long>(std::lround(preferred_heading / p.heading_resolution)), -half, half);
+  const long grid_steps = 2 * (2 * half + 1);
+  // Pass 1 settles admissibility with cheap bounds where they suffice (the result is the same
+  // as with exact times); pass 2, only when nothing is admissible, ranks by the exact time.
+  auto scan = [&](bool exact) {
+    for (long j = -1; j <= grid_steps + 1; ++j) {
+      double h = 0.0;
+      if (j == -1) {
+        h = preferred_heading;
+      } else if (j == grid_steps) {
+        h = -step;
+      } else if (j == grid_steps + 1) {
+        h = step;
+      } else {
+        const long k = nearest_k + (j % 2 == 0 ? -(j / 2) : (j + 1) / 2);
+        if (k < -half || k > half) continue;
+        h = static_cast<double>(k) * p.heading_resolution;
       }
-      speed = clip_speed(speed);
-      const Vec2 v = speed * unit;
-      Best cand;
-      cand.found = true;
-      cand.heading = h;
-      cand.speed = speed;
-      cand.cost = std::hypot(speed * hc - preferred_course.x(), speed * hs - preferred_course.y());
-      double time = k_inf;
-      for (const Cone& c : cones_) {
-        const Vec2 w = v - c.velocity;
-        time = std::min(time, collision_time(c, w));
-        const signed char side = side_[c.obstacle];
-        if (side != 0 && penalty > 0.0 && (w.x() != 0.0 || w.y() != 0.0)) {
-          const double off = wrap_angle(std::atan2(w.y(), w.x()) - c.bisector);
-          if (std::abs(off) < k_pi / 2.0 && (off > 0.0 ? 1 : -1) != side) cand.cost += penalty;
+      if (best.admissible) {
+        // No speed along h comes nearer the preferred velocity than this (the tolerance keeps
+        // exact ties, which the heading then decides).
+        const double off = std::abs(wrap_angle(h - preferred_angle));
+        const double bound = off < k_pi / 2.0 ? preferred_norm * std::sin(off) : preferred_norm;
+        if (bound > best.cost + 1e-9 * (1.0 + best.cost)) continue;
+      }
+      const double hc = std::cos(h);
+      const double hs = std::sin(h);
+      const Vec2 unit(cs * hc - sn * hs, sn * hc + cs * hs);  // course + h, world frame
+      for (int level = 0; level <= p.speed_levels; ++level) {
+        double speed = path_speed;
+        if (level < p.speed_levels) {
+          const double f = p.speed_levels == 1 ? 0.0
+                                               : static_cast<double>(level) /
+                                                     static_cast<double>(p.speed_levels - 1);
+          speed = path_speed * (p.speed_low + (p.speed_high - p.speed_low) * f);
         }
+        speed = clip_speed(speed);
+        const Vec2 v = speed * unit;
+        Best cand;
+        cand.found = true;
+        cand.heading = h;
+        cand.speed = speed;
+        const double dx = speed * hc - preferred_course.x();
+        const double dy = speed * hs - preferred_course.y();
+        cand.cost = std::sqrt(dx * dx + dy * dy);
+        // Penalties only add: a candidate already farther than an admissible best cannot win.
+        if (best.found && best.admissible && cand.cost > best.cost) continue;
+        double time = k_inf;
+        for (const Cone& c : cones_) {
+          const Vec2 w = v - c.velocity;
+          time = std::min(time, collision_time(c, w, p.horizon, exact));
+          if (best.admissible && time <= p.horizon) break;  // it would lose to the best anyway
+          const signed char side = side_[c.obstacle];
+          if (side != 0 && penalty > 0.0 && w.dot(c.axis) > 0.0) {
+            const bool left = c.axis.x() * w.y() - c.axis.y() * w.x() > 0.0;
+            if ((left ? 1 : -1) != side) cand.cost += penalty;
+          }
+        }
+        cand.time = time;
+        cand.admissible = !(time <= p.horizon);
+        if (better(cand, best)) best = cand;
       }
-      cand.time = time;
-      cand.admissible = !(time <= p.horizon);
-      if (better(cand, best)) best = cand;
     }
+  };
+  scan(false);
+  if (!best.admissible) {
+    best = Best{};
+    scan(true);
   }
   if (!best.found || !std::isfinite(best.heading) || !std::isfinite(best.speed)) {
     return AvoidanceDecision{};
@@ -283,9 +344,12 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
         best.speed * Vec2(std::cos(s.course + best.heading), std::sin(s.course + best.heading));
     for (const Cone& c : cones_) {
       signed char& side = side_[c.obstacle];
-      if (side != 0 || !(collision_time(c, preferred - c.velocity) <= p.horizon)) continue;
+      if (side != 0 ||
+          !(collision_time(c, preferred - c.velocity, p.horizon, false) <= p.horizon)) {
+        continue;
+      }
       const Vec2 w = v - c.velocity;
-      side = wrap_angle(std::atan2(w.y(), w.x()) - c.bisector) > 0.0 ? 1 : -1;
+      side = c.axis.x() * w.y() - c.axis.y() * w.x() > 0.0 ? 1 : -1;
     }
   }
   out.speed = best.speed;

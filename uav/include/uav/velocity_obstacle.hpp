@@ -77,17 +77,22 @@ class VelocityObstacleAvoider final : public AvoidancePolicy {
     std::size_t detection = 0;  ///< index into Situation::detections
     Vec2 velocity;              ///< the obstacle's velocity (the cone's translation), ft/s
     Vec2 nearest, left, right;  ///< visible boundary points relative to the UAV, ft
-    double right_edge = 0.0;    ///< absolute angle of the cone's clockwise edge, rad
-    double span = 0.0;          ///< counter-clockwise angle from right_edge to the other edge
-    double bisector = 0.0;      ///< right_edge + span / 2
+    Vec2 right_dir;             ///< unit vector along the cone's clockwise edge
+    Vec2 left_dir;              ///< unit vector along its counter-clockwise edge
+    Vec2 axis;                  ///< unit vector along its bisector
+    double span = 0.0;          ///< angle from right_dir counter-clockwise to left_dir, rad
     double clearance = 0.0;     ///< d - r, ft (<= 0: the half plane case)
     double radius = 0.0;        ///< r = safety_radius + margin, ft
+    double reach_min = 0.0;     ///< no point of the inflated visible boundary is nearer, ft
+    double reach_max = 0.0;     ///< a ray inside the cone meets it within this distance, ft
   };
 
   // When a velocity w relative to the obstacle of `cone` reaches its inflated visible
   // boundary, s; +inf when it does not (outside the cone, or w = 0); in the half plane case
   // (within r of the boundary) minus the cosine of the angle between w and the nearest point.
-  [[nodiscard]] static double collision_time(const Cone& cone, const Vec2& w) noexcept;
+  // With `exact` false the value may be a bound, on the same side of `horizon` as the time.
+  [[nodiscard]] static double collision_time(const Cone& cone, const Vec2& w, double horizon,
+                                             bool exact) noexcept;
 
   VelocityObstacleParams params_;
   std::vector<Cone> cones_;        // this sweep's cones, capacity kept between sweeps
