@@ -6,11 +6,13 @@ add_library(fuzzynav_uav
   src/dynamics.cpp
   src/obstacle.cpp
   src/path.cpp
+  src/potential_field.cpp
   src/report.cpp
   src/scenario.cpp
   src/sensor.cpp
   src/simulation.cpp
   src/tracker.cpp
+  src/velocity_obstacle.cpp
 )
 add_library(fuzzynav::uav ALIAS fuzzynav_uav)
 set_target_properties(fuzzynav_uav PROPERTIES
