@@ -1,5 +1,7 @@
 #include <uav/scenario.hpp>
 
+#include <fuzzy/term.hpp>
+
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -447,10 +449,10 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     r.number(*it, "/sensor", "bearing_noise_sd", s.sensor.bearing_noise_sd);
   }
   if (const auto it = doc.find("avoider"); it != doc.end()) {
-    r.object(
-        *it, "/avoider",
-        {"engage_distance", "release_distance", "release_time", "hold_distance", "head_on_band",
-         "weight_floor", "escape_speed", "aim", "gap_clearance", "side_hysteresis", "turn_gain"});
+    r.object(*it, "/avoider",
+             {"engage_distance", "release_distance", "release_time", "hold_distance",
+              "head_on_band", "weight_floor", "escape_speed", "aim", "gap_clearance",
+              "side_hysteresis", "turn_gain", "kind", "potential_field", "velocity_obstacle"});
     r.number(*it, "/avoider", "engage_distance", s.avoider.engage_distance);
     r.number(*it, "/avoider", "release_distance", s.avoider.release_distance);
     r.number(*it, "/avoider", "release_time", s.avoider.release_time);
@@ -461,6 +463,58 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     r.number(*it, "/avoider", "gap_clearance", s.avoider.gap_clearance);
     r.number(*it, "/avoider", "side_hysteresis", s.avoider.side_hysteresis);
     r.number(*it, "/avoider", "turn_gain", s.avoider.turn_gain);
+    if (const auto kind = it->find("kind"); kind != it->end()) {
+      const std::string v = r.string(*kind, "/avoider/kind");
+      if (v == "fuzzy") {
+        s.avoider_kind = AvoiderKind::fuzzy;
+      } else if (v == "apf") {
+        s.avoider_kind = AvoiderKind::potential_field;
+      } else if (v == "velocity-obstacle") {
+        s.avoider_kind = AvoiderKind::velocity_obstacle;
+      } else {
+        r.fail("/avoider/kind",
+               "expected \"fuzzy\", \"apf\" or \"velocity-obstacle\", got \"" + v + "\"");
+      }
+    }
+    if (const auto pf = it->find("potential_field"); pf != it->end()) {
+      const std::string at = "/avoider/potential_field";
+      PotentialFieldParams& q = s.potential_field;
+      r.object(
+          *pf, at,
+          {"carrot_distance", "attraction_gain", "influence_distance", "repulsion_gain",
+           "min_clearance", "vortex_gain", "closing_gain", "closing_time", "backward_slowdown"});
+      r.number(*pf, at, "carrot_distance", q.carrot_distance);
+      r.number(*pf, at, "attraction_gain", q.attraction_gain);
+      r.number(*pf, at, "influence_distance", q.influence_distance);
+      r.number(*pf, at, "repulsion_gain", q.repulsion_gain);
+      r.number(*pf, at, "min_clearance", q.min_clearance);
+      r.number(*pf, at, "vortex_gain", q.vortex_gain);
+      r.number(*pf, at, "closing_gain", q.closing_gain);
+      r.number(*pf, at, "closing_time", q.closing_time);
+      r.number(*pf, at, "backward_slowdown", q.backward_slowdown);
+    }
+    if (const auto vo = it->find("velocity_obstacle"); vo != it->end()) {
+      const std::string at = "/avoider/velocity_obstacle";
+      VelocityObstacleParams& q = s.velocity_obstacle;
+      r.object(*vo, at,
+               {"carrot_distance", "margin", "horizon", "heading_resolution", "speed_levels",
+                "speed_low", "speed_high", "side_penalty"});
+      r.number(*vo, at, "carrot_distance", q.carrot_distance);
+      r.number(*vo, at, "margin", q.margin);
+      r.number(*vo, at, "horizon", q.horizon);
+      r.number(*vo, at, "heading_resolution", q.heading_resolution);
+      if (const auto n = vo->find("speed_levels"); n != vo->end()) {
+        const double levels = r.number(*n, at + "/speed_levels");
+        if (!(levels >= 1.0 && levels <= 64.0 && levels == std::floor(levels))) {
+          r.fail(at + "/speed_levels",
+                 "expected a whole number in [1, 64], got " + fuzzy::format_number(levels));
+        }
+        q.speed_levels = static_cast<int>(levels);
+      }
+      r.number(*vo, at, "speed_low", q.speed_low);
+      r.number(*vo, at, "speed_high", q.speed_high);
+      r.number(*vo, at, "side_penalty", q.side_penalty);
+    }
     if (const auto aim = it->find("aim"); aim != it->end()) {
       const std::string v = r.string(*aim, "/avoider/aim");
       if (v == "nearest") {
@@ -603,7 +657,31 @@ std::string scenario_to_json(const ScenarioSpec& s) {
       {"aim", s.avoider.aim == AvoiderParams::Aim::nearest ? "nearest" : "silhouette"},
       {"gap_clearance", s.avoider.gap_clearance},
       {"side_hysteresis", s.avoider.side_hysteresis},
-      {"turn_gain", s.avoider.turn_gain}};
+      {"turn_gain", s.avoider.turn_gain},
+      {"kind", to_string(s.avoider_kind)}};
+  if (s.avoider_kind == AvoiderKind::potential_field) {
+    const PotentialFieldParams& q = s.potential_field;
+    doc["avoider"]["potential_field"] = {{"carrot_distance", q.carrot_distance},
+                                         {"attraction_gain", q.attraction_gain},
+                                         {"influence_distance", q.influence_distance},
+                                         {"repulsion_gain", q.repulsion_gain},
+                                         {"min_clearance", q.min_clearance},
+                                         {"vortex_gain", q.vortex_gain},
+                                         {"closing_gain", q.closing_gain},
+                                         {"closing_time", q.closing_time},
+                                         {"backward_slowdown", q.backward_slowdown}};
+  }
+  if (s.avoider_kind == AvoiderKind::velocity_obstacle) {
+    const VelocityObstacleParams& q = s.velocity_obstacle;
+    doc["avoider"]["velocity_obstacle"] = {{"carrot_distance", q.carrot_distance},
+                                           {"margin", q.margin},
+                                           {"horizon", q.horizon},
+                                           {"heading_resolution", q.heading_resolution},
+                                           {"speed_levels", q.speed_levels},
+                                           {"speed_low", q.speed_low},
+                                           {"speed_high", q.speed_high},
+                                           {"side_penalty", q.side_penalty}};
+  }
   doc["rulebase"] = s.rulebase;
   Json obstacles = Json::array();
   for (const ObstacleSpec& o : s.obstacles) {

@@ -171,6 +171,12 @@ void ScenarioSpec::validate() const {
   }
   uav::validate(sensor, "/sensor");
   avoider.validate("/avoider");
+  if (avoider_kind == AvoiderKind::potential_field) {
+    potential_field.validate("/avoider/potential_field");
+  }
+  if (avoider_kind == AvoiderKind::velocity_obstacle) {
+    velocity_obstacle.validate("/avoider/velocity_obstacle");
+  }
   if (obstacles.size() > k_max_obstacles) {
     bad("/obstacles", "at most 1000 obstacles, got", static_cast<double>(obstacles.size()));
   }
@@ -265,11 +271,36 @@ Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
   return m;
 }
 
+const char* to_string(AvoiderKind kind) noexcept {
+  switch (kind) {
+    case AvoiderKind::fuzzy:
+      return "fuzzy";
+    case AvoiderKind::potential_field:
+      return "apf";
+    case AvoiderKind::velocity_obstacle:
+      return "velocity-obstacle";
+  }
+  return "fuzzy";
+}
+
+std::unique_ptr<AvoidancePolicy> make_policy(const ScenarioSpec& spec) {
+  switch (spec.avoider_kind) {
+    case AvoiderKind::potential_field:
+      return std::make_unique<PotentialFieldAvoider>(spec.potential_field);
+    case AvoiderKind::velocity_obstacle:
+      return std::make_unique<VelocityObstacleAvoider>(spec.velocity_obstacle);
+    case AvoiderKind::fuzzy:
+      break;
+  }
+  return std::make_unique<Avoider>(Avoider::load(spec.rulebase, spec.avoider));
+}
+
 Simulation::Simulation(ScenarioSpec spec)
-    : Simulation(spec, [&] {
-        spec.validate();
-        return Avoider::load(spec.rulebase, spec.avoider);
-      }()) {}
+    : Simulation(
+          spec, *[&] {
+            spec.validate();
+            return make_policy(spec);
+          }()) {}
 
 Simulation::Simulation(ScenarioSpec spec, Avoider avoider)
     : Simulation(

@@ -44,7 +44,8 @@ const char* const k_usage =
     "  --count N        layouts per kind (default 100)\n"
     "  --seed S         the battery's seed (default 1)\n"
     "  --model MODEL    unicycle, paper or both (default both)\n"
-    "  --avoider NAME   fuzzy (default; repeatable)\n"
+    "  --avoider NAME   fuzzy (default), apf, velocity-obstacle, all (the three), or\n"
+    "                   fuzzy-nearest (the fuzzy avoider before the battery); repeatable\n"
     "  --rulebase FILE  the fuzzy avoider's rulebase (default: the installed or\n"
     "                   source tree's rules/uav_avoidance.json)\n"
     "  --threads T      threads (default: one per core)\n"
@@ -123,8 +124,13 @@ Options parse(int argc, char** argv) {
       }
     } else if (arg == "--avoider") {
       const std::string v = value();
-      if (v != "fuzzy" && v != "fuzzy-nearest") {
-        throw Usage("--avoider: unknown avoider '" + v + "' (avoiders: fuzzy, fuzzy-nearest)");
+      if (v == "all") {
+        for (const char* a : {"fuzzy", "apf", "velocity-obstacle"}) o.avoiders.emplace_back(a);
+        continue;
+      }
+      if (v != "fuzzy" && v != "fuzzy-nearest" && v != "apf" && v != "velocity-obstacle") {
+        throw Usage("--avoider: unknown avoider '" + v +
+                    "' (avoiders: fuzzy, apf, velocity-obstacle, all, fuzzy-nearest)");
       }
       o.avoiders.push_back(v);
     } else if (arg == "--rulebase") {
@@ -160,26 +166,20 @@ std::string default_rulebase(const char* argv0) {
       "cannot find rules/uav_avoidance.json beside uav-sim: give --rulebase FILE");
 }
 
-std::unique_ptr<uav::AvoidancePolicy> make_policy(const std::string& name,
-                                                  const std::string& rulebase) {
-  uav::AvoiderParams p;
+/// The scenario settings of avoider `name` ("fuzzy-nearest" is the fuzzy avoider as it was
+/// before the battery: docs/uav-battery.md, "Before and after").
+void configure(uav::ScenarioSpec& spec, const std::string& name) {
+  spec.avoider = uav::AvoiderParams{};
+  spec.avoider_kind = uav::AvoiderKind::fuzzy;
   if (name == "fuzzy-nearest") {
-    // The avoider as it was before the battery (docs/uav-battery.md, "Before and after").
-    p.aim = uav::AvoiderParams::Aim::nearest;
-    p.turn_gain = 1.0;
-    p.hold_distance = 0.0;
+    spec.avoider.aim = uav::AvoiderParams::Aim::nearest;
+    spec.avoider.turn_gain = 1.0;
+    spec.avoider.hold_distance = 0.0;
+  } else if (name == "apf") {
+    spec.avoider_kind = uav::AvoiderKind::potential_field;
+  } else if (name == "velocity-obstacle") {
+    spec.avoider_kind = uav::AvoiderKind::velocity_obstacle;
   }
-  return std::make_unique<uav::Avoider>(uav::Avoider::load(rulebase, p));
-}
-
-uav::AvoiderParams params_of(const std::string& name) {
-  uav::AvoiderParams p;
-  if (name == "fuzzy-nearest") {
-    p.aim = uav::AvoiderParams::Aim::nearest;
-    p.turn_gain = 1.0;
-    p.hold_distance = 0.0;
-  }
-  return p;
 }
 
 std::string fixed(double v, int digits) {
@@ -253,8 +253,8 @@ int battery_main(int argc, char** argv) {
     const auto started = std::chrono::steady_clock::now();
     for (const std::string& name : o.avoiders) {
       std::vector<uav::ScenarioSpec> mine = specs;
-      for (auto& s : mine) s.avoider = params_of(name);
-      const auto policy = make_policy(name, rulebase);
+      for (auto& s : mine) configure(s, name);
+      const auto policy = uav::make_policy(mine.front());
       auto progress = [&](std::size_t done, std::size_t total) {
         if (!bar) return;
         const int width = 40;
@@ -330,7 +330,7 @@ int battery_main(int argc, char** argv) {
               << m.mode_switches << ',' << (r.passed ? 1 : 0) << '\n';
           if (!r.passed) {
             uav::ScenarioSpec spec = specs[i];
-            spec.avoider = params_of(r.avoider);
+            configure(spec, r.avoider);
             write_text(out / "failures" / (spec.name + "-" + r.avoider + ".json"),
                        uav::scenario_to_json(spec));
           }

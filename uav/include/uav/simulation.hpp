@@ -14,13 +14,20 @@
 #include <uav/dynamics.hpp>
 #include <uav/obstacle.hpp>
 #include <uav/path.hpp>
+#include <uav/potential_field.hpp>
 #include <uav/sensor.hpp>
 #include <uav/tracker.hpp>
+#include <uav/velocity_obstacle.hpp>
 
 namespace uav {
 
 /// Which vehicle model a scenario flies.
 enum class VehicleModel { paper, unicycle };
+
+/// Which avoidance policy a scenario flies (its "avoider"/"kind").
+enum class AvoiderKind : std::uint8_t { fuzzy, potential_field, velocity_obstacle };
+/// "fuzzy", "apf", "velocity-obstacle" (the AvoidancePolicy::kind() of each).
+[[nodiscard]] const char* to_string(AvoiderKind kind) noexcept;
 
 /// Everything a scenario file describes (docs/uav-scenarios.md).
 struct ScenarioSpec {
@@ -34,7 +41,10 @@ struct ScenarioSpec {
   PathSpec path{};
   TrackerParams tracker{};  ///< hold_time is set to `step` by the simulation
   SensorSpec sensor{};
-  AvoiderParams avoider{};
+  AvoiderParams avoider{};  ///< the hand-over (every kind) and the fuzzy avoider's settings
+  AvoiderKind avoider_kind = AvoiderKind::fuzzy;
+  PotentialFieldParams potential_field{};      ///< used when avoider_kind is potential_field
+  VelocityObstacleParams velocity_obstacle{};  ///< used when avoider_kind is velocity_obstacle
   std::string rulebase;  ///< path of the avoider's rulebase (resolved by the loader)
   std::vector<ObstacleSpec> obstacles;
   double duration = 60.0;         ///< s, > 0: the run stops here at the latest
@@ -103,6 +113,9 @@ struct Result {
   Metrics metrics;
 };
 
+/// The avoidance policy a spec describes (the fuzzy one loads spec.rulebase).
+[[nodiscard]] std::unique_ptr<AvoidancePolicy> make_policy(const ScenarioSpec& spec);
+
 /// Runs a scenario. Deterministic: the same spec (and seed) gives the same result, bit for bit.
 ///
 /// Per step of length `step`: sense (sensor heading = course()), arbitrate, command (avoider or
@@ -111,7 +124,8 @@ struct Result {
 /// arrival_radius of the path's end, near the end along the path too).
 class Simulation {
  public:
-  /// Validates the spec, loads the rulebase from spec.rulebase; uav::Error / fuzzy::Error.
+  /// Validates the spec and builds its avoider_kind's policy (the fuzzy one loads
+  /// spec.rulebase); uav::Error / fuzzy::Error.
   explicit Simulation(ScenarioSpec spec);
   /// The same with an avoider built elsewhere: spec.rulebase is ignored and spec.avoider is
   /// replaced by avoider.params(), which then govern the hand-over as well.
