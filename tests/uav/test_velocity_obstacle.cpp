@@ -157,7 +157,9 @@ TEST(VelocityObstacle, NoDetectionsIsNotADecision) {
 TEST(VelocityObstacle, StaticCircleDeadAheadGivesTheConesEdge) {
   const Circle c{{100.0, 0.0}, 30.0};
   const std::vector<uav::Detection> dets = {see(0, c, {0, 0}, 0.0)};
-  uav::VelocityObstacleAvoider a;
+  uav::VelocityObstacleParams coarse;
+  coarse.margin = 5.0;  // r = 15 ft
+  uav::VelocityObstacleAvoider a(coarse);
   const auto r = a.decide(situation({0, 0}, 0.0, dets));
   ASSERT_TRUE(r.valid);
   const double r_inflated = c.radius + k_safety + a.params().margin;
@@ -170,7 +172,7 @@ TEST(VelocityObstacle, StaticCircleDeadAheadGivesTheConesEdge) {
   EXPECT_FALSE(hits({0, 0}, velocity_of(r, 0.0), c, k_safety, 1e9));
 
   // A finer grid lands nearer the edge.
-  uav::VelocityObstacleParams fine;
+  uav::VelocityObstacleParams fine = coarse;
   fine.heading_resolution = 0.25 * k_degree;
   uav::VelocityObstacleAvoider b(fine);
   const auto rf = b.decide(situation({0, 0}, 0.0, dets));

@@ -31,12 +31,12 @@ struct PotentialFieldParams {
   /// Weight of the circulation term: the repulsion rotated by 90 degrees toward the side
   /// chosen for that obstacle, times vortex_gain * max(0, cos(alpha)) (it fades out once the
   /// obstacle is abeam). 0 = a plain potential field.
-  double vortex_gain = 1.5;
+  double vortex_gain = 2.5;
   /// An obstacle moving toward the UAV at closing speed s (its own velocity along the line of
   /// sight, ft/s) has its repulsion scaled by 1 + closing_gain * s / path_speed ...
-  double closing_gain = 1.0;
+  double closing_gain = 2.0;
   /// ... and its influence distance lengthened by closing_time * s, s.
-  double closing_time = 2.0;
+  double closing_time = 3.0;
   /// A total force pointing back at angle phi from the course slows the UAV to
   /// path_speed * (1 - backward_slowdown * max(0, -cos phi)), never below the speed limit.
   double backward_slowdown = 1.0;

@@ -19,7 +19,7 @@ struct VelocityObstacleParams {
   /// the path along the path's tangent, at the path's speed, ft.
   double carrot_distance = 100.0;
   /// Added to the situation's safety radius to inflate every cone, ft.
-  double margin = 5.0;
+  double margin = 10.0;
   /// A velocity whose collision would come later than this is admissible, s.
   double horizon = 10.0;
   /// Spacing of the candidate headings within +-heading_step_max of the course, rad.
