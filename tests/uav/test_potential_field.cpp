@@ -270,7 +270,7 @@ TEST(PotentialField, CircleOffThePathPassesOnItsFarSide) {
 
 TEST(PotentialField, ApproachingObstacleRepelsEarlierAndHarder) {
   // Margin 90 ft: beyond the 80 ft influence when static; an obstacle closing at 20 ft/s
-  // reaches 80 + 2 * 20 = 120 ft.
+  // reaches 80 + 3 * 20 = 140 ft.
   const Circle still{{150.0, 10.0}, 50.0};
   Circle closing = still;
   closing.velocity = uav::Vec2(-20.0, 0.0);
