@@ -200,7 +200,9 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
     c.reach_min = std::min({segment_distance(c.left, c.nearest),
                             segment_distance(c.nearest, c.right), det.d}) -
                   radius;
-    c.reach_max = std::max({c.left.norm(), c.nearest.norm(), c.right.norm(), det.d});
+    // Every point of the inflated polyline is within r of one of the polyline, whose farthest
+    // points are its ends; d bounds the fallback time of collision_time().
+    c.reach_max = std::max({c.left.norm(), c.nearest.norm(), c.right.norm(), det.d}) + radius;
     cones_.push_back(c);
   }
   if (cones_.empty()) return out;

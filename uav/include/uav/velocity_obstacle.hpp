@@ -84,7 +84,7 @@ class VelocityObstacleAvoider final : public AvoidancePolicy {
     double clearance = 0.0;     ///< d - r, ft (<= 0: the half plane case)
     double radius = 0.0;        ///< r = safety_radius + margin, ft
     double reach_min = 0.0;     ///< no point of the inflated visible boundary is nearer, ft
-    double reach_max = 0.0;     ///< a ray inside the cone meets it within this distance, ft
+    double reach_max = 0.0;     ///< no point of it is farther (a ray inside the cone meets it)
   };
 
   // When a velocity w relative to the obstacle of `cone` reaches its inflated visible
