@@ -1,6 +1,8 @@
 // fuzzynav.uav: scenarios, runs (numpy arrays and a metrics dict) and the fuzzy avoider alone.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +17,7 @@
 
 #include <fuzzy/engine.hpp>
 #include <uav/avoider.hpp>
+#include <uav/battery.hpp>
 #include <uav/obstacle.hpp>
 #include <uav/path.hpp>
 #include <uav/report.hpp>
@@ -380,6 +383,89 @@ scenario : Scenario
       });
 
   // ------------------------------------------------------------------------- Scenario
+  // --------------------------------------------------------------------------- battery
+  m.def(
+      "battery",
+      [](const std::vector<std::string>& kinds, std::size_t count, std::uint64_t seed,
+         const std::vector<std::string>& models, const std::vector<std::string>& avoiders,
+         const std::filesystem::path& rulebase, unsigned threads) {
+        uav::BatteryOptions o;
+        o.kinds.clear();
+        for (const std::string& k : kinds) {
+          const auto kind = uav::layout_kind(k);
+          if (!kind) {
+            throw uav::Error("battery: unknown kind '" + k +
+                             "' (kinds: static, moving, hostile, clutter, narrow-gap, near-end, "
+                             "waypoints)");
+          }
+          o.kinds.push_back(*kind);
+        }
+        o.models.clear();
+        for (const std::string& name : models) {
+          if (name != "unicycle" && name != "paper") {
+            throw uav::Error("battery: unknown model '" + name + "' (models: unicycle, paper)");
+          }
+          o.models.push_back(name == "paper" ? uav::VehicleModel::paper
+                                             : uav::VehicleModel::unicycle);
+        }
+        o.count = count;
+        o.seed = seed;
+        o.avoiders = avoiders;
+        o.rulebase = rulebase.string();
+        o.threads = threads;
+        uav::BatteryReport report;
+        {
+          py::gil_scoped_release release;
+          report = uav::fly_battery(o);
+        }
+        // Columns, one entry per run.
+        const std::size_t n = report.runs.size();
+        py::list kind, model, avoider, name;
+        py::array_t<std::int64_t> index(static_cast<py::ssize_t>(n));
+        py::array_t<bool> target(static_cast<py::ssize_t>(n)),
+            collision(static_cast<py::ssize_t>(n)), clearance_ok(static_cast<py::ssize_t>(n)),
+            arrived(static_cast<py::ssize_t>(n)), rejoined(static_cast<py::ssize_t>(n)),
+            passed(static_cast<py::ssize_t>(n));
+        py::array_t<double> min_clearance(static_cast<py::ssize_t>(n)),
+            rms(static_cast<py::ssize_t>(n)), xmax(static_cast<py::ssize_t>(n)),
+            ratio(static_cast<py::ssize_t>(n)), avoiding(static_cast<py::ssize_t>(n)),
+            arrival(static_cast<py::ssize_t>(n));
+        for (std::size_t i = 0; i < n; ++i) {
+          const uav::BatteryRun& r = report.runs[i];
+          const uav::Metrics& mm = r.metrics;
+          kind.append(uav::to_string(r.kind));
+          model.append(uav::to_string(r.model));
+          avoider.append(r.avoider);
+          name.append(report.layouts[i % report.layouts.size()].name);
+          index.mutable_data()[i] = static_cast<std::int64_t>(r.index);
+          target.mutable_data()[i] = r.in_target_class;
+          collision.mutable_data()[i] = mm.collision;
+          clearance_ok.mutable_data()[i] = r.clearance_ok;
+          arrived.mutable_data()[i] = mm.arrival_time.has_value();
+          rejoined.mutable_data()[i] = mm.rejoined;
+          passed.mutable_data()[i] = r.passed;
+          min_clearance.mutable_data()[i] = mm.min_clearance;
+          rms.mutable_data()[i] = mm.cross_track_rms;
+          xmax.mutable_data()[i] = mm.cross_track_max;
+          ratio.mutable_data()[i] = mm.path_length_ratio;
+          avoiding.mutable_data()[i] = mm.time_avoiding;
+          arrival.mutable_data()[i] =
+              mm.arrival_time ? *mm.arrival_time : std::numeric_limits<double>::quiet_NaN();
+        }
+        py::dict columns(
+            "kind"_a = kind, "index"_a = index, "model"_a = model, "avoider"_a = avoider,
+            "name"_a = name, "in_target_class"_a = target, "collision"_a = collision,
+            "min_clearance"_a = min_clearance, "clearance_ok"_a = clearance_ok,
+            "arrived"_a = arrived, "arrival_time"_a = arrival, "rejoined"_a = rejoined,
+            "cross_track_rms"_a = rms, "cross_track_max"_a = xmax, "path_length_ratio"_a = ratio,
+            "time_avoiding"_a = avoiding, "passed"_a = passed);
+        py::list layouts;
+        for (const uav::ScenarioSpec& spec : report.layouts) layouts.append(spec);
+        return py::make_tuple(columns, layouts);
+      },
+      "kinds"_a, "count"_a, "seed"_a, "models"_a, "avoiders"_a, "rulebase"_a, "threads"_a,
+      "The battery's runs as columns and its layouts (fuzzynav.uav.battery wraps this).");
+
   py::class_<uav::ScenarioSpec>(m, "Scenario", R"doc(
 A UAV scenario (docs/uav-scenarios.md): vehicle, path, sensor, avoider, obstacles.
 

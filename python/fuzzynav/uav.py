@@ -20,7 +20,13 @@ Decision = _core_uav.Decision
 Result = _core_uav.Result
 Scenario = _core_uav.Scenario
 
-__all__ = ["MODES", "Avoider", "Decision", "Result", "Scenario", "scenario_names", "scenario_path"]
+__all__ = ["MODES", "Avoider", "Decision", "Result", "Scenario", "battery", "scenario_names",
+           "scenario_path", "LAYOUT_KINDS", "AVOIDERS"]
+
+#: The layout kinds of :func:`battery` (docs/uav-battery.md).
+LAYOUT_KINDS = ("static", "moving", "hostile", "clutter", "narrow-gap", "near-end", "waypoints")
+#: The avoiders :func:`battery` can fly (``fuzzy-nearest``: the fuzzy avoider before the battery).
+AVOIDERS = ("fuzzy", "apf", "velocity-obstacle", "fuzzy-nearest")
 
 for _cls in (Avoider, Decision, Result, Scenario):
     _cls.__module__ = "fuzzynav.uav"
@@ -49,3 +55,63 @@ def scenario_path(name: str) -> _Path:
         raise FileNotFoundError(
             f"no scenario '{name}' (scenarios: {', '.join(scenario_names())})")
     return path
+
+
+def _rulebase_path() -> _Path:
+    return _Path(__file__).resolve().parent / "data" / "rules" / "uav_avoidance.json"
+
+
+def battery(kinds=("static",), count=100, seed=1, models=("unicycle", "paper"),
+            avoiders=("fuzzy",), rulebase=None, threads=0, layouts=False):
+    """Fly random layouts with one or more avoiders, as ``uav-sim battery`` does.
+
+    Parameters
+    ----------
+    kinds : str or sequence of str
+        Layout kinds (:data:`LAYOUT_KINDS`), or ``"all"``.
+    count : int
+        Layouts per kind and model.
+    seed : int
+        The battery's seed: the same seed gives the same layouts and results on every run.
+    models : str or sequence of str
+        ``"unicycle"``, ``"paper"``, or both.
+    avoiders : str or sequence of str
+        :data:`AVOIDERS` to fly over the same layouts, or ``"all"`` (the three).
+    rulebase : str or path, optional
+        The fuzzy avoider's rulebase (default: the packaged ``uav_avoidance.json``).
+    threads : int
+        Threads (0: one per core). The C++ runs without the GIL.
+    layouts : bool
+        Also return the flown layouts (a list of :class:`Scenario`, in the order of the runs
+        of the first avoider), e.g. to replay a failure: ``layouts[i].run()``.
+
+    Returns
+    -------
+    pandas.DataFrame or numpy.recarray
+        One row per run: kind, index, model, avoider, name, in_target_class, collision,
+        min_clearance, clearance_ok, arrived, arrival_time (NaN when not), rejoined,
+        cross_track_rms, cross_track_max, path_length_ratio, time_avoiding, passed.
+        A DataFrame when pandas is installed, else a numpy record array.
+        With ``layouts=True``, a tuple ``(table, layouts)``.
+
+    Raises
+    ------
+    fuzzynav.FuzzyError
+        For an unknown kind, model or avoider, naming the ones that exist.
+    """
+    def names(v):
+        return [v] if isinstance(v, str) else list(v)
+    kinds = list(LAYOUT_KINDS) if kinds == "all" else names(kinds)
+    avoiders = ["fuzzy", "apf", "velocity-obstacle"] if avoiders == "all" else names(avoiders)
+    columns, flown = _core_uav.battery(
+        kinds, int(count), int(seed), names(models), avoiders,
+        str(rulebase) if rulebase is not None else str(_rulebase_path()), int(threads))
+    try:
+        import pandas as pd
+    except ImportError:  # pragma: no cover - pandas is a Debian package the tests install
+        import numpy as np
+        table = np.rec.fromarrays([np.asarray(v) for v in columns.values()],
+                                  names=list(columns.keys()))
+    else:
+        table = pd.DataFrame(columns)
+    return (table, flown) if layouts else table

@@ -421,6 +421,68 @@ std::vector<BatteryRun> run_battery(const std::vector<ScenarioSpec>& specs,
   return runs;
 }
 
+void set_avoider(ScenarioSpec& spec, std::string_view name) {
+  spec.avoider = AvoiderParams{};
+  spec.avoider_kind = AvoiderKind::fuzzy;
+  if (name == "fuzzy") return;
+  if (name == "fuzzy-nearest") {
+    spec.avoider.aim = AvoiderParams::Aim::nearest;
+    spec.avoider.turn_gain = 1.0;
+    spec.avoider.hold_distance = 0.0;
+  } else if (name == "apf") {
+    spec.avoider_kind = AvoiderKind::potential_field;
+  } else if (name == "velocity-obstacle") {
+    spec.avoider_kind = AvoiderKind::velocity_obstacle;
+  } else {
+    throw Error("unknown avoider '" + std::string(name) +
+                "' (avoiders: fuzzy, apf, velocity-obstacle, fuzzy-nearest)");
+  }
+}
+
+BatteryReport fly_battery(
+    const BatteryOptions& o,
+    const std::function<void(const std::string&, std::size_t, std::size_t)>& progress) {
+  if (o.kinds.empty()) throw Error("battery: no layout kind given");
+  if (o.models.empty()) throw Error("battery: no vehicle model given");
+  if (o.avoiders.empty()) throw Error("battery: no avoider given");
+  for (const std::string& a : o.avoiders) {
+    ScenarioSpec probe;
+    set_avoider(probe, a);  // every name checked before anything is flown
+  }
+  BatteryReport report;
+  struct Where {
+    LayoutKind kind;
+    std::size_t index;
+  };
+  std::vector<Where> where;
+  for (const LayoutKind kind : o.kinds) {
+    for (const VehicleModel model : o.models) {
+      for (std::size_t i = 0; i < o.count; ++i) {
+        report.layouts.push_back(generate_layout(kind, o.seed, i, model, o.rulebase));
+        where.push_back({kind, i});
+      }
+    }
+  }
+  if (report.layouts.empty()) return report;
+  report.runs.reserve(report.layouts.size() * o.avoiders.size());
+  for (const std::string& name : o.avoiders) {
+    std::vector<ScenarioSpec> mine = report.layouts;
+    for (ScenarioSpec& s : mine) set_avoider(s, name);
+    const std::unique_ptr<AvoidancePolicy> policy = make_policy(mine.front());
+    std::vector<BatteryRun> runs =
+        run_battery(mine, *policy, o.threads, [&](std::size_t done, std::size_t total) {
+          if (progress) progress(name, done, total);
+        });
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      runs[i].kind = where[i].kind;
+      runs[i].index = where[i].index;
+      runs[i].avoider = name;
+      report.runs.push_back(std::move(runs[i]));
+    }
+  }
+  return report;
+}
+
 BatterySummary summarize(const std::vector<const BatteryRun*>& runs) {
   BatterySummary s;
   s.runs = runs.size();

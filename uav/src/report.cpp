@@ -231,6 +231,25 @@ std::vector<Vec2> world_polygon(const PolygonShape& shape, const ObstaclePose& p
   return out;
 }
 
+/// Distance from `p` to the boundary of `shape` at `pose` (0 inside or on it), ft.
+double boundary_distance(const ShapeSpec& shape, const ObstaclePose& pose, const Vec2& p) {
+  if (const auto* c = std::get_if<CircleShape>(&shape)) {
+    return std::max(0.0, (p - pose.position).norm() - c->radius);
+  }
+  const auto* poly = std::get_if<PolygonShape>(&shape);
+  if (poly == nullptr) return std::numeric_limits<double>::infinity();
+  const std::vector<Vec2> v = world_polygon(*poly, pose);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vec2& a = v[k];
+    const Vec2 ab = v[(k + 1) % v.size()] - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
+}
+
 // Vertices of the planned path: polyline legs by their end points, arcs by ~64 points per pi.
 std::vector<Vec2> path_points(const Path& path) {
   std::vector<Vec2> pts;
@@ -343,6 +362,7 @@ constexpr const char* k_obstacle_fill = "#f4a9a8";
 constexpr const char* k_obstacle_edge = "#a8322d";
 constexpr const char* k_sensor_colour = "#9467bd";
 constexpr const char* k_safety_colour = "#555555";
+constexpr const char* k_closest_colour = "#ff7f0e";
 constexpr double k_char_px = 6.6;  // average advance of an 11 px sans-serif glyph
 
 const char* mode_colour(Mode m) {
@@ -570,7 +590,10 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       legend.push_back({Kind::line, "safety radius", k_safety_colour, "2 2.5", 1.0});
     }
   }
-  if (any_moving) legend.push_back({Kind::line, "obstacle trail", k_obstacle_edge, "5 4", 1.2});
+  if (any_moving) {
+    legend.push_back({Kind::line, "obstacle trail", k_obstacle_edge, "5 4", 1.2});
+    legend.push_back({Kind::line, "at closest approach", k_closest_colour, "", 1.6});
+  }
   if (!footprints.empty()) {
     legend.push_back({Kind::patch, "sensor footprint",
                       std::string("fill=\"") + k_sensor_colour +
@@ -735,7 +758,7 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
 
   // Obstacles: trails and ghosts of moving ones, then every initial outline, then final ones.
   auto outline = [&](std::size_t i, const ObstaclePose& pose, const char* cls, double fill_opacity,
-                     double stroke_opacity) {
+                     double stroke_opacity, const char* stroke = k_obstacle_edge) {
     if (!finite(pose.position)) return;
     const ShapeSpec& shape = spec.obstacles[i].shape;
     if (const auto* c = std::get_if<CircleShape>(&shape)) {
@@ -749,7 +772,7 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       return;
     }
     o << " fill=\"" << k_obstacle_fill << "\" fill-opacity=\"" << px(fill_opacity) << "\" stroke=\""
-      << k_obstacle_edge << "\" stroke-opacity=\"" << px(stroke_opacity)
+      << stroke << "\" stroke-opacity=\"" << px(stroke_opacity)
       << "\" stroke-width=\"1.2\" stroke-linejoin=\"round\"/>\n";
   };
   for (std::size_t i = 0; i < n_obstacles; ++i) {
@@ -773,6 +796,55 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
   for (std::size_t i = 0; i < n_obstacles; ++i) outline(i, poses[i].front(), "obstacle", 0.85, 1.0);
   for (std::size_t i = 0; i < n_obstacles; ++i) {
     if (moving[i]) outline(i, poses[i].back(), "obstacle-final", 0.45, 0.8);
+  }
+  // Each moving obstacle where it was when the UAV came closest to it, with its direction of
+  // travel and a line to the UAV's position at that instant.
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
+    if (!moving[i]) continue;
+    const std::size_t count = std::min(poses[i].size(), samples.size());
+    std::size_t best = 0;
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < count; ++k) {
+      const double g = boundary_distance(spec.obstacles[i].shape, poses[i][k], samples[k].position);
+      if (g < gap) {
+        gap = g;
+        best = k;
+      }
+    }
+    if (count == 0 || !std::isfinite(gap)) continue;
+    const ObstaclePose& at = poses[i][best];
+    const Vec2 uav_at = samples[best].position;
+    if (!finite(at.position) || !finite(uav_at)) continue;
+    o << "<g class=\"closest-approach\" data-obstacle=\"" << i << "\" data-t=\""
+      << px(samples[best].t) << "\">\n";
+    outline(i, at, "closest", 0.0, 1.0, k_closest_colour);
+    o << "<line x1=\"" << px(f.x(at.position.x())) << "\" y1=\"" << px(f.y(at.position.y()))
+      << "\" x2=\"" << px(f.x(uav_at.x())) << "\" y2=\"" << px(f.y(uav_at.y())) << "\" stroke=\""
+      << k_closest_colour << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
+    // Direction of travel: from this pose toward the next one (the previous at the end).
+    const std::size_t next = best + 1 < poses[i].size() ? best + 1 : best;
+    const std::size_t prev = next == best && best > 0 ? best - 1 : best;
+    const Vec2 step = poses[i][next].position - poses[i][prev].position;
+    if (step.norm() > 0.0 && finite(step)) {
+      const Vec2 u = step.normalized();
+      const double len_px = 28.0;
+      const double x0 = f.x(at.position.x());
+      const double y0 = f.y(at.position.y());
+      // Screen y points down: the world direction (ux, uy) is (ux, -uy) on screen.
+      const double x1 = x0 + len_px * u.x();
+      const double y1 = y0 - len_px * u.y();
+      const double ax = -u.x();
+      const double ay = u.y();
+      const double head = 7.0;
+      o << "<line class=\"direction\" x1=\"" << px(x0) << "\" y1=\"" << px(y0) << "\" x2=\""
+        << px(x1) << "\" y2=\"" << px(y1) << "\" stroke=\"" << k_closest_colour
+        << "\" stroke-width=\"1.6\"/>\n<polygon class=\"direction-head\" points=\"" << px(x1) << ','
+        << px(y1) << ' ' << px(x1 + head * (ax * 0.87 - ay * 0.5)) << ','
+        << px(y1 + head * (ay * 0.87 + ax * 0.5)) << ' ' << px(x1 + head * (ax * 0.87 + ay * 0.5))
+        << ',' << px(y1 + head * (ay * 0.87 - ax * 0.5)) << "\" fill=\"" << k_closest_colour
+        << "\"/>\n";
+    }
+    o << "</g>\n";
   }
 
   // Planned path and its end.

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include <fuzzy/error.hpp>
-#include <uav/avoider.hpp>
 #include <uav/battery.hpp>
 #include <uav/scenario.hpp>
 
@@ -166,22 +165,6 @@ std::string default_rulebase(const char* argv0) {
       "cannot find rules/uav_avoidance.json beside uav-sim: give --rulebase FILE");
 }
 
-/// The scenario settings of avoider `name` ("fuzzy-nearest" is the fuzzy avoider as it was
-/// before the battery: docs/uav-battery.md, "Before and after").
-void configure(uav::ScenarioSpec& spec, const std::string& name) {
-  spec.avoider = uav::AvoiderParams{};
-  spec.avoider_kind = uav::AvoiderKind::fuzzy;
-  if (name == "fuzzy-nearest") {
-    spec.avoider.aim = uav::AvoiderParams::Aim::nearest;
-    spec.avoider.turn_gain = 1.0;
-    spec.avoider.hold_distance = 0.0;
-  } else if (name == "apf") {
-    spec.avoider_kind = uav::AvoiderKind::potential_field;
-  } else if (name == "velocity-obstacle") {
-    spec.avoider_kind = uav::AvoiderKind::velocity_obstacle;
-  }
-}
-
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
   char buf[64];
@@ -233,54 +216,37 @@ int battery_main(int argc, char** argv) {
   try {
     const std::string rulebase =
         o.rulebase.empty() ? default_rulebase(argv[0]) : fs::absolute(o.rulebase).string();
-    // Layouts first (each validated), then every avoider over all of them.
-    std::vector<uav::ScenarioSpec> specs;
-    struct Where {
-      uav::LayoutKind kind;
-      std::size_t index;
-    };
-    std::vector<Where> where;
-    for (const auto kind : o.kinds) {
-      for (const auto model : o.models) {
-        for (std::size_t i = 0; i < o.count; ++i) {
-          specs.push_back(uav::generate_layout(kind, o.seed, i, model, rulebase));
-          where.push_back({kind, i});
-        }
-      }
-    }
+    uav::BatteryOptions bo;
+    bo.kinds = o.kinds;
+    bo.count = o.count;
+    bo.seed = o.seed;
+    bo.models = o.models;
+    bo.avoiders = o.avoiders;
+    bo.rulebase = rulebase;
+    bo.threads = o.threads;
     const bool bar = !o.quiet && isatty(STDERR_FILENO) == 1;
-    std::vector<std::vector<uav::BatteryRun>> all;
     const auto started = std::chrono::steady_clock::now();
-    for (const std::string& name : o.avoiders) {
-      std::vector<uav::ScenarioSpec> mine = specs;
-      for (auto& s : mine) configure(s, name);
-      const auto policy = uav::make_policy(mine.front());
-      auto progress = [&](std::size_t done, std::size_t total) {
-        if (!bar) return;
-        const int width = 40;
-        const int filled = static_cast<int>(width * done / total);
-        std::fprintf(stderr, "\r%-14s [%s%s] %zu/%zu", name.c_str(),
-                     std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                     done, total);
-        if (done == total) std::fputc('\n', stderr);
-      };
-      all.push_back(uav::run_battery(mine, *policy, o.threads, progress));
-      for (std::size_t i = 0; i < all.back().size(); ++i) {
-        all.back()[i].kind = where[i].kind;
-        all.back()[i].index = where[i].index;
-        all.back()[i].avoider = name;
-      }
-    }
+    const uav::BatteryReport report =
+        uav::fly_battery(bo, [&](const std::string& name, std::size_t done, std::size_t total) {
+          if (!bar) return;
+          const int width = 40;
+          const int filled = static_cast<int>(width * done / total);
+          std::fprintf(stderr, "\r%-18s [%s%s] %zu/%zu", name.c_str(),
+                       std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                       done, total);
+          if (done == total) std::fputc('\n', stderr);
+        });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const std::vector<uav::ScenarioSpec>& specs = report.layouts;
     // Groups in a fixed order: kind, model, avoider.
     std::vector<Group> groups;
     for (const auto kind : o.kinds) {
       for (const auto model : o.models) {
-        for (std::size_t a = 0; a < o.avoiders.size(); ++a) {
-          Group g{kind, model, o.avoiders[a], {}, {}};
-          for (const uav::BatteryRun& r : all[a]) {
-            if (r.kind != kind || r.model != model) continue;
+        for (const std::string& avoider : o.avoiders) {
+          Group g{kind, model, avoider, {}, {}};
+          for (const uav::BatteryRun& r : report.runs) {
+            if (r.kind != kind || r.model != model || r.avoider != avoider) continue;
             g.runs.push_back(&r);
             if (r.in_target_class) g.target.push_back(&r);
           }
@@ -289,17 +255,15 @@ int battery_main(int argc, char** argv) {
       }
     }
     std::size_t failed = 0;
-    for (const auto& runs : all) {
-      for (const auto& r : runs) failed += r.passed ? 0 : 1;
-    }
+    for (const auto& r : report.runs) failed += r.passed ? 0 : 1;
     if (!o.quiet) {
-      std::printf("%-11s %-8s %-14s %6s %9s %9s %9s %8s %8s %8s %7s %7s\n", "kind", "model",
+      std::printf("%-11s %-8s %-17s %6s %9s %9s %9s %8s %8s %8s %7s %7s\n", "kind", "model",
                   "avoider", "runs", "collide", "clearance", "arrived", "unrejoin", "xte_rms",
                   "xte_max", "ratio", "avoid_s");
       for (const Group& g : groups) {
         const uav::BatterySummary s = uav::summarize(g.runs);
         std::printf(
-            "%-11s %-8s %-14s %6zu %9s %9s %9s %8zu %8s %8s %7s %7s\n", uav::to_string(g.kind),
+            "%-11s %-8s %-17s %6zu %9s %9s %9s %8zu %8s %8s %7s %7s\n", uav::to_string(g.kind),
             uav::to_string(g.model), g.avoider.c_str(), s.runs,
             percent(s.collisions, s.runs).c_str(), percent(s.clearance_violations, s.runs).c_str(),
             percent(s.arrivals, s.runs).c_str(), s.not_rejoined,
@@ -316,24 +280,22 @@ int battery_main(int argc, char** argv) {
       csv << "kind,index,model,avoider,in_target_class,collision,min_clearance,clearance_ok,"
              "arrived,arrival_time,rejoined,cross_track_rms,cross_track_max,path_length_ratio,"
              "time_avoiding,mode_switches,passed\n";
-      for (std::size_t a = 0; a < all.size(); ++a) {
-        for (std::size_t i = 0; i < all[a].size(); ++i) {
-          const uav::BatteryRun& r = all[a][i];
-          const uav::Metrics& m = r.metrics;
-          csv << uav::to_string(r.kind) << ',' << r.index << ',' << uav::to_string(r.model) << ','
-              << r.avoider << ',' << (r.in_target_class ? 1 : 0) << ',' << (m.collision ? 1 : 0)
-              << ',' << fixed(m.min_clearance, 3) << ',' << (r.clearance_ok ? 1 : 0) << ','
-              << (m.arrival_time ? 1 : 0) << ','
-              << (m.arrival_time ? fixed(*m.arrival_time, 2) : "") << ',' << (m.rejoined ? 1 : 0)
-              << ',' << fixed(m.cross_track_rms, 3) << ',' << fixed(m.cross_track_max, 3) << ','
-              << fixed(m.path_length_ratio, 4) << ',' << fixed(m.time_avoiding, 2) << ','
-              << m.mode_switches << ',' << (r.passed ? 1 : 0) << '\n';
-          if (!r.passed) {
-            uav::ScenarioSpec spec = specs[i];
-            configure(spec, r.avoider);
-            write_text(out / "failures" / (spec.name + "-" + r.avoider + ".json"),
-                       uav::scenario_to_json(spec));
-          }
+      for (std::size_t k = 0; k < report.runs.size(); ++k) {
+        const uav::BatteryRun& r = report.runs[k];
+        const uav::Metrics& m = r.metrics;
+        csv << uav::to_string(r.kind) << ',' << r.index << ',' << uav::to_string(r.model) << ','
+            << r.avoider << ',' << (r.in_target_class ? 1 : 0) << ',' << (m.collision ? 1 : 0)
+            << ',' << fixed(m.min_clearance, 3) << ',' << (r.clearance_ok ? 1 : 0) << ','
+            << (m.arrival_time ? 1 : 0) << ',' << (m.arrival_time ? fixed(*m.arrival_time, 2) : "")
+            << ',' << (m.rejoined ? 1 : 0) << ',' << fixed(m.cross_track_rms, 3) << ','
+            << fixed(m.cross_track_max, 3) << ',' << fixed(m.path_length_ratio, 4) << ','
+            << fixed(m.time_avoiding, 2) << ',' << m.mode_switches << ',' << (r.passed ? 1 : 0)
+            << '\n';
+        if (!r.passed) {
+          uav::ScenarioSpec spec = specs[k % specs.size()];
+          uav::set_avoider(spec, r.avoider);
+          write_text(out / "failures" / (spec.name + "-" + r.avoider + ".json"),
+                     uav::scenario_to_json(spec));
         }
       }
       write_text(out / "battery.csv", csv.str());

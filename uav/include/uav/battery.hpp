@@ -65,6 +65,37 @@ struct BatteryRun {
 /// Whether a spec belongs to the target class of BatteryRun::in_target_class.
 [[nodiscard]] bool in_target_class(const ScenarioSpec& spec);
 
+/// Sets a spec's avoider to the one named: "fuzzy" (the default settings), "apf",
+/// "velocity-obstacle", or "fuzzy-nearest" (the fuzzy avoider as it was before the battery:
+/// Aim::nearest, turn_gain 1, hold_distance 0; docs/uav-battery.md). Throws uav::Error for
+/// another name, listing these.
+void set_avoider(ScenarioSpec& spec, std::string_view name);
+
+/// What a battery flies: every kind x model x index in [0, count), each with every avoider.
+struct BatteryOptions {
+  std::vector<LayoutKind> kinds{LayoutKind::static_obstacles};
+  std::size_t count = 100;
+  std::uint64_t seed = 1;
+  std::vector<VehicleModel> models{VehicleModel::unicycle, VehicleModel::paper};
+  std::vector<std::string> avoiders{"fuzzy"};
+  std::string rulebase;  ///< the fuzzy avoider's rulebase file
+  unsigned threads = 0;  ///< 0: one per core
+};
+
+/// The layouts and the runs of a battery: runs[a * layouts.size() + i] is layout i flown by
+/// avoider a (kind, index and avoider filled in).
+struct BatteryReport {
+  std::vector<ScenarioSpec> layouts;
+  std::vector<BatteryRun> runs;
+};
+
+/// Generates the layouts and flies them with each avoider (run_battery); `progress(avoider,
+/// done, total)` as for run_battery. Throws uav::Error for an unknown avoider or an empty
+/// option list, fuzzy::Error for a bad rulebase.
+[[nodiscard]] BatteryReport fly_battery(
+    const BatteryOptions& options,
+    const std::function<void(const std::string&, std::size_t, std::size_t)>& progress = {});
+
 /// Figures over a set of runs.
 struct BatterySummary {
   std::size_t runs = 0;
