@@ -187,33 +187,62 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
   if (order_.empty()) return out;
   // The angular margin a gap needs on this obstacle's side: the clearance seen at distance d.
   const double clearance = params_.gap_clearance;
-  auto margin = [&](std::size_t i) {
+  // Obstacles passed together last step need 1.5 times the clearance to be split again: a
+  // gap near the limit must not open and close from one step to the next (each time with
+  // its own choice of sides).
+  // Likewise obstacles flown between last step merge only when the gap is narrower than 0.6
+  // times the clearance: once committed to a gap the UAV does not turn away inside it.
+  enum class Last { unknown, together, apart };
+  auto margin = [&](std::size_t i, Last last) {
+    const double c = last == Last::together ? 1.5 * clearance
+                     : last == Last::apart  ? 0.6 * clearance
+                                            : clearance;
     const double d = std::max(dets[i].d, 1e-9);
-    return d <= clearance ? std::numbers::pi / 2.0 : std::asin(clearance / d);
+    return d <= c ? std::numbers::pi / 2.0 : std::asin(c / d);
   };
+  if (group_of_.size() < side_.size()) group_of_.resize(side_.size(), k_none);
   std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
     return views_[a].right < views_[b].right || (views_[a].right == views_[b].right && a < b);
   });
   // Sweep counter-clockwise, merging silhouettes whose gap is too narrow to fly through.
   groups_.clear();
-  double reach = 0.0;  // the current group's left edge plus its margin
+  double reach = 0.0;         // the current group's left edge plus its margin
+  std::size_t last = k_none;  // the previous member's obstacle
+  std::size_t last_i = 0;     // and detection
   for (const std::size_t i : order_) {
     const RelativeView& v = views_[i];
     const bool closing_i = closing(dets[i], here.course);
-    if (!groups_.empty() && v.right - margin(i) <= reach) {
+    const std::size_t id = dets[i].obstacle;
+    Last was = Last::unknown;
+    if (last != k_none && group_of_[id] != k_none && group_of_[last] != k_none) {
+      was = group_of_[id] == group_of_[last] ? Last::together : Last::apart;
+    }
+    if (!groups_.empty() &&
+        v.right - margin(i, was) <= std::max(reach, views_[last_i].left + margin(last_i, was))) {
       Group& g = groups_.back();
       g.right = std::min(g.right, v.right);
       if (v.left > g.left) g.left = v.left;
-      reach = std::max(reach, v.left + margin(i));
+      reach = std::max(reach, v.left + margin(i, Last::unknown));
       if (dets[i].d < g.d) {
         g.d = dets[i].d;
         g.first = i;
       }
       g.closing = g.closing || closing_i;
-      continue;
+    } else {
+      groups_.push_back({v.left, v.right, dets[i].d, i, closing_i});
+      reach = v.left + margin(i, Last::unknown);
     }
-    groups_.push_back({v.left, v.right, dets[i].d, i, closing_i});
-    reach = v.left + margin(i);
+    last = id;
+    last_i = i;
+  }
+  // Remember the grouping: each obstacle by its group's first member's obstacle.
+  std::fill(group_of_.begin(), group_of_.end(), k_none);
+  for (const Group& g : groups_) {
+    for (const std::size_t i : order_) {
+      const RelativeView& v = views_[i];
+      if (v.right >= g.right && v.left <= g.left)
+        group_of_[dets[i].obstacle] = dets[g.first].obstacle;
+    }
   }
   double speed = std::numeric_limits<double>::infinity();
   double weighted = 0.0;
@@ -269,6 +298,7 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
 
 void Avoider::reset() noexcept {
   std::fill(side_.begin(), side_.end(), static_cast<signed char>(0));
+  std::fill(group_of_.begin(), group_of_.end(), k_none);
 }
 
 }  // namespace uav

@@ -115,6 +115,8 @@ class Avoider final : public AvoidancePolicy {
   std::vector<Group> groups_;        // scratch of decide(Situation)
   std::vector<std::size_t> order_;   // scratch: detections sorted by right edge
   std::vector<RelativeView> views_;  // scratch: per detection
+  static constexpr std::size_t k_none = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> group_of_;  // per obstacle index: its group last step (or k_none)
 };
 
 }  // namespace uav
