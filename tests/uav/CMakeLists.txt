@@ -15,6 +15,15 @@ fuzzynav_add_test(test_report test_report.cpp LIBS ${libs} nlohmann_json::nlohma
 fuzzynav_add_test(test_avoider test_avoider.cpp LIBS ${libs})
 fuzzynav_add_test(test_scenario test_scenario.cpp LIBS ${libs})
 fuzzynav_add_test(test_simulation test_simulation.cpp LIBS ${libs})
+fuzzynav_add_test(test_silhouette test_silhouette.cpp LIBS ${libs})
+fuzzynav_add_test(test_arbiter test_arbiter.cpp LIBS ${libs})
+fuzzynav_add_test(test_avoider_silhouette test_avoider_silhouette.cpp LIBS ${libs})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # Counts allocations like test_sensor.
+  target_compile_options(test_avoider_silhouette PRIVATE -Wno-mismatched-new-delete)
+endif()
+fuzzynav_add_test(test_battery test_battery.cpp LIBS ${libs})
+fuzzynav_add_test(test_metrics_arrival test_metrics_arrival.cpp LIBS ${libs})
 
 # The uav-sim CLI end to end (outputs, located errors, nothing written on bad input).
 if(TARGET uav_sim AND Python3_Interpreter_FOUND)
