@@ -17,6 +17,7 @@
 #include <iostream>
 #include <limits>
 #include <mutex>
+#include <ostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -49,6 +50,15 @@ std::string label(LayoutKind kind, VehicleModel model) {
   std::replace(s.begin(), s.end(), '-', '_');
   return s;
 }
+
+// A (kind, model) pair that prints as its label in test names and failures.
+struct KindModel {
+  LayoutKind kind;
+  VehicleModel model;
+  friend std::ostream& operator<<(std::ostream& os, const KindModel& k) {
+    return os << label(k.kind, k.model);
+  }
+};
 
 // The JSON of a spec without what names it (name, description, noise seed): what is left is
 // the layout itself.
@@ -156,7 +166,7 @@ TEST(Battery, DifferentIndexOrSeedGiveDifferentLayouts) {
   }
 }
 
-class EveryLayout : public ::testing::TestWithParam<std::pair<LayoutKind, VehicleModel>> {};
+class EveryLayout : public ::testing::TestWithParam<KindModel> {};
 
 // Every layout of indices 0..199 validates (the loader's full check: starts clear of every
 // obstacle by the safety radius, step small enough, ...), round-trips through JSON, has
@@ -192,16 +202,16 @@ TEST_P(EveryLayout, ValidatesAndIsOfItsClass) {
   }
 }
 
-std::vector<std::pair<LayoutKind, VehicleModel>> every_kind_and_model() {
-  std::vector<std::pair<LayoutKind, VehicleModel>> out;
+std::vector<KindModel> every_kind_and_model() {
+  std::vector<KindModel> out;
   for (const LayoutKind k : uav::all_layout_kinds()) {
-    for (const VehicleModel m : k_models) out.emplace_back(k, m);
+    for (const VehicleModel m : k_models) out.push_back({k, m});
   }
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Battery, EveryLayout, ::testing::ValuesIn(every_kind_and_model()),
-                         [](const auto& p) { return label(p.param.first, p.param.second); });
+                         [](const auto& p) { return label(p.param.kind, p.param.model); });
 
 TEST(Battery, TargetClassByHand) {
   ScenarioSpec s =
@@ -383,7 +393,7 @@ TEST(Battery, SummarizeCountsAndMedians) {
 // ---------------------------------------------------------------------------------------------
 // A small battery: 50 layouts per kind, the fuzzy avoider with default settings, no collision.
 
-class SmallBattery : public ::testing::TestWithParam<std::pair<LayoutKind, VehicleModel>> {};
+class SmallBattery : public ::testing::TestWithParam<KindModel> {};
 
 TEST_P(SmallBattery, NoCollision) {
   const auto [kind, model] = GetParam();
@@ -417,15 +427,15 @@ TEST_P(SmallBattery, NoCollision) {
 
 INSTANTIATE_TEST_SUITE_P(
     Battery, SmallBattery,
-    ::testing::Values(std::pair{LayoutKind::static_obstacles, VehicleModel::unicycle},
-                      std::pair{LayoutKind::moving, VehicleModel::unicycle},
-                      std::pair{LayoutKind::hostile, VehicleModel::unicycle},
-                      std::pair{LayoutKind::clutter, VehicleModel::unicycle},
-                      std::pair{LayoutKind::near_end, VehicleModel::unicycle},
-                      std::pair{LayoutKind::waypoints, VehicleModel::unicycle},
-                      std::pair{LayoutKind::static_obstacles, VehicleModel::paper},
-                      std::pair{LayoutKind::moving, VehicleModel::paper},
-                      std::pair{LayoutKind::hostile, VehicleModel::paper}),
-    [](const auto& p) { return label(p.param.first, p.param.second); });
+    ::testing::Values(KindModel{LayoutKind::static_obstacles, VehicleModel::unicycle},
+                      KindModel{LayoutKind::moving, VehicleModel::unicycle},
+                      KindModel{LayoutKind::hostile, VehicleModel::unicycle},
+                      KindModel{LayoutKind::clutter, VehicleModel::unicycle},
+                      KindModel{LayoutKind::near_end, VehicleModel::unicycle},
+                      KindModel{LayoutKind::waypoints, VehicleModel::unicycle},
+                      KindModel{LayoutKind::static_obstacles, VehicleModel::paper},
+                      KindModel{LayoutKind::moving, VehicleModel::paper},
+                      KindModel{LayoutKind::hostile, VehicleModel::paper}),
+    [](const auto& p) { return label(p.param.kind, p.param.model); });
 
 }  // namespace
