@@ -313,6 +313,22 @@ TEST(Silhouette, LongWallEndsAtTheRangeCircle) {
   EXPECT_NEAR((d.right_point - Vec2(80, -y)).norm(), 0.0, 1e-7);
 }
 
+// The same bar by hand: x in [-80, 10], y in [40, 60], seen from the origin with heading -0.2
+// (field of view pi: world bearings up to pi/2 - 0.2), range 85. The nearest point (0, 40) is
+// outside the field of view; the nearest inside is where the edge ray meets y = 40, at
+// distance 40 / sin(pi/2 - 0.2), alpha = pi/2. The right extreme is the corner (10, 40), the
+// left one where y = 40 meets the range circle, x = -sqrt(85^2 - 40^2) = -75.
+TEST(Silhouette, NearestPointOutsideTheFieldOfViewAnchorsAtTheEdgeRay) {
+  const std::vector<Vec2> bar = {{-45, -10}, {45, -10}, {45, 10}, {-45, 10}};
+  const Detection d = sense_one(spec_of(85.0, k_pi), Vec2::Zero(), -0.2, polygon(bar, {-35, 50}));
+  EXPECT_NEAR(d.alpha, k_pi / 2.0, 1e-9);
+  EXPECT_NEAR(d.d, 40.0 / std::sin(k_pi / 2.0 - 0.2), 1e-9);
+  EXPECT_NEAR(d.right_alpha, std::atan2(40.0, 10.0) + 0.2, 1e-9);
+  EXPECT_NEAR(d.left_alpha, std::atan2(40.0, -75.0) + 0.2, 1e-9);
+  EXPECT_NEAR((d.left_point - Vec2(-75, 40)).norm(), 0.0, 1e-7);
+  EXPECT_NEAR((d.right_point - Vec2(10, 40)).norm(), 0.0, 1e-9);
+}
+
 // Brute-force oracle: sample the boundary densely, unwrap the bearing continuously along it,
 // find the nearest sampled point within range and field of view, keep the samples within
 // range and take the extreme unwrapped offsets from the nearest one.
@@ -325,12 +341,12 @@ Oracle brute_force(const std::vector<Vec2>& v, const Vec2& uav, double heading, 
                    double fov) {
   std::vector<Vec2> pts;
   std::vector<double> theta;
-  const int per_edge = 40000;
   double unwrapped = bearing(uav, v[0]);
   double previous = unwrapped;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vec2& a = v[i];
     const Vec2& b = v[(i + 1) % v.size()];
+    const int per_edge = std::max(100, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
     for (int k = 0; k < per_edge; ++k) {
       const Vec2 q = a + (b - a) * (static_cast<double>(k) / per_edge);
       const double raw = bearing(uav, q);
@@ -406,6 +422,22 @@ std::vector<Vec2> star(int n, double outer, double inner) {
   return p;
 }
 
+// A wall spiralling 1.5 turns out from near the UAV, centre line r = 30 + 8 phi, 10 ft thick:
+// seen from the middle it spans about 3 pi, so the boundary's unwrapped bearings must be
+// anchored at the nearest point (the inner end, 25 ft away), not at the first vertex.
+std::vector<Vec2> spiral() {
+  std::vector<Vec2> outer, inner;
+  for (int i = 0; i <= 94; ++i) {
+    const double phi = 0.1 * i;
+    const double r = 30.0 + 8.0 * phi;
+    outer.emplace_back((r + 5.0) * std::cos(phi), (r + 5.0) * std::sin(phi));
+    inner.emplace_back((r - 5.0) * std::cos(phi), (r - 5.0) * std::sin(phi));
+  }
+  std::vector<Vec2> p(outer.rbegin(), outer.rend());  // start at the far end, outside
+  p.insert(p.end(), inner.begin(), inner.end());
+  return p;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Sensor, PartlyInRange,
     ::testing::Values(
@@ -421,6 +453,17 @@ INSTANTIATE_TEST_SUITE_P(
         PartialCase{"c_notch_short_range", k_c_shape, {100, 0}, 0.0, {105, 3}, 0.0, 52.0},
         PartialCase{"c_notch_from_outside", k_c_shape, {100, 0}, 0.0, {20, -10}, 0.0, 100.0},
         PartialCase{"c_back_side", k_c_shape, {100, 0}, 0.0, {190, 25}, k_pi, 70.0},
+        // Its nearest point (0, 40) is outside the field of view (heading -0.2): alpha is where
+        // the edge ray meets the bottom face, and the silhouette is anchored there.
+        PartialCase{"bar_nearest_outside_fov",
+                    {{-45, -10}, {45, -10}, {45, 10}, {-45, 10}},
+                    {-35, 50},
+                    0.0,
+                    {0, 0},
+                    -0.2,
+                    85.0},
+        PartialCase{"spiral_from_inside", spiral(), {0, 0}, 0.0, {1, -2}, 0.1, 100.0},
+        PartialCase{"spiral_turned", spiral(), {50, 20}, 2.5, {52, 19}, 2.4, 90.0},
         PartialCase{"bar_heading_pi",
                     {{-150, -15}, {150, -15}, {150, 15}, {-150, 15}},
                     {-90, -40},
