@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <uav/battery.hpp>
 #include <uav/scenario.hpp>
 #include <uav/simulation.hpp>
 
@@ -53,9 +54,39 @@ void bm_scenarios(benchmark::State& state, std::vector<std::filesystem::path> fi
       static_cast<std::int64_t>(static_cast<double>(state.iterations()) * steps));
 }
 
+/// The battery: 1000 layouts (200 each of static, moving, hostile, clutter and narrow-gap,
+/// unicycle model, seed 1) flown by the fuzzy avoider on `threads` threads; wall time.
+void bm_battery(benchmark::State& state, unsigned threads) {
+  uav::BatteryOptions o;
+  o.kinds = {uav::LayoutKind::static_obstacles, uav::LayoutKind::moving, uav::LayoutKind::hostile,
+             uav::LayoutKind::clutter, uav::LayoutKind::narrow_gap};
+  o.count = 200;
+  o.models = {uav::VehicleModel::unicycle};
+  o.rulebase =
+      (std::filesystem::path(FUZZYNAV_SOURCE_DIR) / "rules" / "uav_avoidance.json").string();
+  o.threads = threads;
+  std::size_t runs = 0;
+  for (auto _ : state) {
+    const uav::BatteryReport r = uav::fly_battery(o);
+    runs = r.runs.size();
+    benchmark::DoNotOptimize(r.runs.back().metrics.min_clearance);
+  }
+  state.counters["layouts"] = static_cast<double>(runs);
+  state.counters["threads"] = threads;
+}
+
 }  // namespace
 
 void register_uav_benchmarks() {
+  // One iteration each (seconds per call); 1 and 2 threads adjacent in the same run.
+  benchmark::RegisterBenchmark("uav/battery_1000/threads:1", bm_battery, 1u)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime()
+      ->Iterations(1);
+  benchmark::RegisterBenchmark("uav/battery_1000/threads:2", bm_battery, 2u)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime()
+      ->Iterations(1);
   benchmark::RegisterBenchmark("uav/step_fig9a", bm_scenarios, scenario_files("fig9a"))
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("uav/fig9_set", bm_scenarios, scenario_files("fig9"))

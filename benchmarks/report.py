@@ -183,6 +183,30 @@ def main():
           f"{fmt_ns(cpu)} | {fmt_ns(cpu / steps)} |")
     w("")
 
+    b1 = m.get("uav/battery_1000/threads:1/iterations:1/real_time")
+    b2 = m.get("uav/battery_1000/threads:2/iterations:1/real_time")
+    battery_wall = None
+    if b1 and b2:
+        w("### Battery (issue #13)")
+        w("")
+        w("`uav::fly_battery`: 1000 random layouts (200 each of static, moving, hostile, clutter "
+          "and narrow-gap; unicycle; seed 1) flown by the fuzzy avoider; wall time of one call, "
+          "median of the repetitions (interleaved with every other benchmark).")
+        w("")
+        w("| threads | layouts | wall | layouts per second | vs 1 thread |")
+        w("|---:|---:|---:|---:|---:|")
+        t1 = to_ns(b1, "real_time") / 1e9
+        t2 = to_ns(b2, "real_time") / 1e9
+        battery_wall = t2
+        for t, b in ((t1, b1), (t2, b2)):
+            ratio = t1 / t
+            note = f"{ratio:.2f}×"
+            if ratio > b["threads"] + 0.05:
+                note += " (above the thread count: a measurement error, not a speed-up)"
+            w(f"| {b['threads']:.0f} | {b['layouts']:.0f} | {t:.2f} s | {b['layouts'] / t:.0f} | "
+              f"{note} |")
+        w("")
+
     if python:
         w("## Python")
         w("")
@@ -223,6 +247,9 @@ def main():
     if fig9_cpu is not None:
         w(f"| Figure-9 set < {FIG9_CPU_S:g} s CPU | {fig9_cpu * 1e3:.1f} ms | "
           f"{verdict(fig9_cpu < FIG9_CPU_S)} |")
+    if battery_wall is not None:
+        w(f"| battery: 1000 layouts < 30 s wall on 2 threads (issue #13) | {battery_wall:.2f} s | "
+          f"{verdict(battery_wall < 30.0)} |")
     w("")
     notes = os.path.join(os.path.dirname(os.path.abspath(__file__)), "analysis.md")
     if os.path.exists(notes):
