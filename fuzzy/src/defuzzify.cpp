@@ -20,18 +20,24 @@ constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 
 double exact_centroid(const Engine::Impl& im, std::size_t o, std::span<const Activated> acts,
                       Scratch& s) noexcept {
-  const double origin = im.outputs[o].min;
+  // x is measured from the start of the set's support (the first piece with
+  // area), not from the range start: the moment keeps the digits of the set's
+  // position however wide the range (a range of [-1e100, 30] around a set in
+  // [0, 30] would otherwise lose them all). When the support starts at the
+  // range start this is the same computation as measuring from the range.
+  double origin = k_nan;
   double area = 0.0, moment = 0.0;
   sweep_piecewise_linear(im, o, acts, s, [&](double x0, double x1, double y0, double y1) {
-    // Exact integrals of a linear piece; x measured from the range start
-    // keeps the moment well conditioned far from 0.
+    if (!(y0 > 0.0 || y1 > 0.0)) return true;  // no area, no moment
+    if (std::isnan(origin)) origin = x0;
     const double w = x1 - x0, u0 = x0 - origin, u1 = x1 - origin;
     area += w * (y0 + y1) * 0.5;
     moment += w * (u0 * (2.0 * y0 + y1) + u1 * (y0 + 2.0 * y1)) / 6.0;
     return true;
   });
   if (!(area > 0.0)) return k_nan;
-  return origin + moment / area;
+  // In [lo, hi] mathematically; the clamp only removes rounding at the end.
+  return std::min(origin + moment / area, im.outputs[o].max);
 }
 
 // The s in [0, w] where the area of a linear piece from its start reaches r.
@@ -128,7 +134,7 @@ constexpr std::array<double, 4> k_wg = {
 
 struct Panel {
   double area = 0.0;    // Kronrod estimate of the integral of mu
-  double moment = 0.0;  // Kronrod estimate of the integral of (x - origin) mu
+  double moment = 0.0;  // Kronrod estimate of the integral of (x - c) mu, c the panel's centre
   double error = 0.0;   // |Kronrod - Gauss| of the area
 };
 
@@ -137,10 +143,10 @@ struct Panel {
 // centre) and an end is invisible to both rules, so the three outermost
 // nodes are extrapolated to each end and compared with the value there.
 template <class F>
-Panel gauss_kronrod(F& f, double a, double b, double origin) noexcept {
+Panel gauss_kronrod(F& f, double a, double b) noexcept {
   const double c = 0.5 * (a + b), h = 0.5 * (b - a);
   const double fc = f(c);
-  double k_area = fc * k_wgk[7], k_moment = fc * (c - origin) * k_wgk[7], g_area = fc * k_wg[3];
+  double k_area = fc * k_wgk[7], k_moment = 0.0, g_area = fc * k_wg[3];
   double left[3], right[3];
   for (std::size_t j = 0; j < 7; ++j) {
     const double dx = h * k_xgk[j];
@@ -151,7 +157,7 @@ Panel gauss_kronrod(F& f, double a, double b, double origin) noexcept {
       right[j] = f2;
     }
     k_area += k_wgk[j] * (f1 + f2);
-    k_moment += k_wgk[j] * (f1 * (x1 - origin) + f2 * (x2 - origin));
+    k_moment += k_wgk[j] * (f2 - f1) * dx;
     if (j % 2 == 1) g_area += k_wg[j / 2] * (f1 + f2);
   }
   // Quadratic extrapolation from nodes t0 > t1 > t2 to t = 1 (Lagrange).
@@ -195,6 +201,87 @@ struct AggregatedFunction {
     return aggregated_membership(im, o, acts, inputs, x);
   }
 };
+
+// Narrows [lo, hi] to an interval outside which the aggregated set is exactly
+// 0: T(d, 0) = 0 for every t-norm and S(0, 0) = 0 for every s-norm, so that is
+// the union of the activated terms' supports. Shapes whose tails never reach 0
+// (bell, sigmoids, concave, function, ...) or are held beyond their ends span
+// the range. A gaussian is exactly 0 in double precision beyond 40 standard
+// deviations (exp(-800) underflows), a spike beyond 75 widths (exp(-750)).
+// Integrating or scanning only where the set can be positive keeps narrow
+// terms visible in wide ranges. A degree <= 0 (compatibility: fuzzylite) makes
+// T(d, mu) nonzero everywhere: the range stays whole.
+void narrow_to_support(const Engine::Impl& im, std::span<const Activated> acts, double& lo,
+                       double& hi) noexcept {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double a = inf, b = -inf;
+  for (const Activated& act : acts) {
+    const CompiledTerm& t = im.output_terms[act.term];
+    const auto& p = t.p;
+    double s0 = -inf, s1 = inf;
+    switch (t.shape) {
+      case Shape::triangle:
+        s0 = p[0];
+        s1 = p[2];
+        break;
+      case Shape::trapezoid:
+      case Shape::pi_shape:
+        s0 = p[0];
+        s1 = p[3];
+        break;
+      case Shape::rectangle:
+        s0 = p[0];
+        s1 = p[1];
+        break;
+      case Shape::cosine:
+        s0 = p[0] - 0.5 * p[1];
+        s1 = p[0] + 0.5 * p[1];
+        break;
+      case Shape::gaussian:
+        s0 = p[0] - 40.0 * p[1];
+        s1 = p[0] + 40.0 * p[1];
+        break;
+      case Shape::gaussian_product:
+        s0 = p[0] - 40.0 * p[1];
+        s1 = p[2] + 40.0 * p[3];
+        break;
+      case Shape::spike:
+        s0 = p[0] - 75.0 * p[1];
+        s1 = p[0] + 75.0 * p[1];
+        break;
+      case Shape::s_shape:
+        s0 = p[0];
+        break;
+      case Shape::z_shape:
+        s1 = p[1];
+        break;
+      case Shape::ramp:
+        (p[0] < p[1] ? s0 : s1) = p[0];
+        break;
+      case Shape::binary:
+        (p[1] > p[0] ? s0 : s1) = p[0];
+        break;
+      case Shape::discrete: {
+        const double* xy = im.pool.data() + t.offset;
+        if (xy[1] == 0.0) s0 = xy[0];
+        if (xy[t.count - 1] == 0.0) s1 = xy[t.count - 2];
+        break;
+      }
+      default:
+        break;
+    }
+    if (!(act.degree > 0.0)) s0 = -inf, s1 = inf;
+    a = std::min(a, s0);
+    b = std::max(b, s1);
+  }
+  a = std::max(a, lo);
+  b = std::min(b, hi);
+  // An empty or one-point support keeps the whole range (no area either way).
+  if (b > a) {
+    lo = a;
+    hi = b;
+  }
+}
 
 // Which activation is the maximum (for the maximum aggregation) and which
 // activations are clipped by their degree, as one number.
@@ -263,7 +350,7 @@ std::size_t adaptive(AggregatedFunction& f, double lo, double hi, QuadPanel* pan
   std::size_t n = 0;
   double area = 0.0, error = 0.0;
   for (std::size_t i = 0; i + 1 < n_ends && n < k_max_panels; ++i) {
-    const Panel p = gauss_kronrod(f, ends[i], ends[i + 1], lo);
+    const Panel p = gauss_kronrod(f, ends[i], ends[i + 1]);
     panels[n++] = {ends[i], ends[i + 1], p};
     area += p.area;
     error += p.error;
@@ -283,7 +370,7 @@ std::size_t adaptive(AggregatedFunction& f, double lo, double hi, QuadPanel* pan
       continue;
     }
     const double mid = 0.5 * (w.a + w.b);
-    const Panel left = gauss_kronrod(f, w.a, mid, lo), right = gauss_kronrod(f, mid, w.b, lo);
+    const Panel left = gauss_kronrod(f, w.a, mid), right = gauss_kronrod(f, mid, w.b);
     panels[worst] = {w.a, mid, left};
     panels[n++] = {mid, w.b, right};
     area += left.area + right.area - w.p.area;
@@ -295,13 +382,25 @@ std::size_t adaptive(AggregatedFunction& f, double lo, double hi, QuadPanel* pan
 double quadrature_centroid(AggregatedFunction& f, double lo, double hi) noexcept {
   QuadPanel panels[k_max_panels];
   const std::size_t n = adaptive(f, lo, hi, panels);
+  // Each panel's moment is about its own centre; they are combined about the
+  // centre of the heaviest panel, a point where the set has mass, so the
+  // digits of the result's position survive however wide [lo, hi] is.
+  std::size_t heaviest = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (panels[i].p.area > panels[heaviest].p.area) heaviest = i;
+  }
+  if (n == 0) return k_nan;
+  const double origin = 0.5 * (panels[heaviest].a + panels[heaviest].b);
   double area = 0.0, moment = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    area += panels[i].p.area;
-    moment += panels[i].p.moment;
+    const QuadPanel& q = panels[i];
+    area += q.p.area;
+    moment += q.p.moment + (0.5 * (q.a + q.b) - origin) * q.p.area;
   }
   if (!(area > 0.0)) return k_nan;
-  return lo + moment / area;
+  // The centroid of a non-negative set lies in [lo, hi]; the clamp only
+  // removes rounding at the ends.
+  return std::clamp(origin + moment / area, lo, hi);
 }
 
 double quadrature_bisector(AggregatedFunction& f, double lo, double hi) noexcept {
@@ -325,7 +424,7 @@ double quadrature_bisector(AggregatedFunction& f, double lo, double hi) noexcept
     double l = a, r = q.b;
     double x = a + (r - a) * std::clamp((half - cumulative) / q.p.area, 0.0, 1.0);
     for (int it = 0; it < 60; ++it) {
-      const double g = cumulative + gauss_kronrod(f, a, x, lo).area - half;
+      const double g = cumulative + gauss_kronrod(f, a, x).area - half;
       if (g < 0.0) {
         l = x;
       } else {
@@ -343,27 +442,125 @@ double quadrature_bisector(AggregatedFunction& f, double lo, double hi) noexcept
   return hi;
 }
 
-// Maximum methods on smooth sets: a dense scan, then each reported point is
-// refined by bisection on "mu(x) >= ymax - tolerance" between neighbours.
-double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier d) noexcept {
-  constexpr int n = 2000;
-  const double dx = (hi - lo) / n;
-  constexpr double tol = 1e-9;
-  double ymax = -1.0;
-  int best = 0;
-  for (int i = 0; i <= n; ++i) {
-    const double y = f(lo + i * dx);
-    if (y > ymax) {
-      ymax = y;
-      best = i;
+// Maximum methods on sets that are not piecewise linear.
+//
+// The result is always a point, inside [lo, hi], where the set was evaluated
+// and found within k_maximum_tolerance of M, the largest value found:
+// 1. scan 2001 uniform points merged with the parameters of the activated
+//    terms (their centres, edges and corners, where a narrow peak or a jump
+//    sits);
+// 2. refine every local maximum of the scan that might reach M (its value plus
+//    its larger drop to a neighbour bounds a smooth peak or a corner between
+//    the neighbours) by golden-section search between its neighbours; the
+//    refined points join the scanned ones and M is the largest value seen;
+// 3. a point is high when mu >= M - tolerance. The first and the last high
+//    points, and the end of the first run of high points, are pushed outwards
+//    by bisection against their low neighbours; bisection only ever moves its
+//    high end to another high point.
+// Mean of maximum is the midpoint of that first run, unless the set dips below
+// the band there (a dip between two scanned points): then it is the high point
+// of the run nearest to the midpoint.
+constexpr double k_maximum_tolerance = 1e-9;
+constexpr int k_maximum_samples = 2000;
+constexpr std::size_t k_maximum_params = 192;
+constexpr std::size_t k_maximum_peaks = 8;
+
+// The scanned points in ascending order, without repeats: the uniform grid
+// merged with the sorted `extra` points.
+class ScanPoints {
+ public:
+  ScanPoints(double lo, double hi, const double* extra, std::size_t n_extra) noexcept
+      : lo_(lo), hi_(hi), dx_((hi - lo) / k_maximum_samples), extra_(extra), n_extra_(n_extra) {}
+  bool next(double& x) noexcept {
+    for (;;) {
+      const bool grid_left = i_ <= k_maximum_samples;
+      if (!grid_left && j_ >= n_extra_) return false;
+      const double g = i_ == k_maximum_samples ? hi_ : lo_ + i_ * dx_;
+      if (grid_left && (j_ >= n_extra_ || g <= extra_[j_])) {
+        x = g;
+        ++i_;
+      } else {
+        x = extra_[j_++];
+      }
+      if (!(x == last_)) {
+        last_ = x;
+        return true;
+      }
     }
   }
-  if (!(ymax > 0.0)) return k_nan;
+
+ private:
+  double lo_, hi_, dx_;
+  const double* extra_;
+  std::size_t n_extra_;
+  int i_ = 0;
+  std::size_t j_ = 0;
+  double last_ = k_nan;
+};
+
+double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier d) noexcept {
+  double extra[k_maximum_params + k_maximum_peaks];
+  std::size_t n_extra = 0;
+  for (const Activated& a : f.acts) {
+    const Term& t = f.im.spec.outputs[f.o].terms[a.term - f.im.outputs[f.o].term_begin];
+    for (double v : t.params) {
+      if (v > lo && v < hi && n_extra < k_maximum_params) extra[n_extra++] = v;
+    }
+  }
+  std::sort(extra, extra + n_extra);
+
+  // 1. Scan, keeping the most promising local maxima (by their bound).
+  struct Candidate {
+    double bound, a, b;
+  };
+  Candidate candidates[k_maximum_peaks];
+  std::size_t n_candidates = 0;
+  const auto consider = [&](double bound, double a, double b) {
+    std::size_t k = n_candidates;
+    if (k == k_maximum_peaks) {
+      if (!(bound > candidates[k - 1].bound)) return;
+      --k;
+    } else {
+      ++n_candidates;
+    }
+    for (; k > 0 && candidates[k - 1].bound < bound; --k) candidates[k] = candidates[k - 1];
+    candidates[k] = {bound, a, b};
+  };
+  double ymax = -1.0, xbest = lo;
   {
-    // Golden-section search for the peak between the best sample's neighbours.
-    double a = lo + std::max(best - 1, 0) * dx, b = lo + std::min(best + 1, n) * dx;
+    ScanPoints points(lo, hi, extra, n_extra);
+    double xp = k_nan, yp = 0.0, xc = k_nan, yc = 0.0, x;
+    const auto local = [&](bool has_next, double xn, double yn) {
+      const bool has_prev = !std::isnan(xp);
+      if ((has_prev && yc < yp) || (has_next && yc < yn)) return;
+      if ((has_prev && yc == yp) && (!has_next || yc == yn)) return;  // inside a plateau
+      const double drop = std::max(has_prev ? yc - yp : 0.0, has_next ? yc - yn : 0.0);
+      consider(yc + drop, has_prev ? xp : xc, has_next ? xn : xc);
+    };
+    while (points.next(x)) {
+      const double y = f(x);
+      if (y > ymax) {
+        ymax = y;
+        xbest = x;
+      }
+      if (!std::isnan(xc)) local(true, x, y);
+      xp = xc;
+      yp = yc;
+      xc = x;
+      yc = y;
+    }
+    if (!std::isnan(xc)) local(false, 0.0, 0.0);
+  }
+  if (!(ymax > 0.0)) return k_nan;
+
+  // 2. Golden-section search between the neighbours of each candidate.
+  for (std::size_t k = 0; k < n_candidates; ++k) {
+    if (candidates[k].bound < ymax - k_maximum_tolerance) break;  // sorted by bound
+    double a = candidates[k].a, b = candidates[k].b;
+    if (!(b > a)) continue;
     constexpr double g = 0.6180339887498949;
     double c = b - g * (b - a), e = a + g * (b - a), fc = f(c), fe = f(e);
+    double peak_x = fc >= fe ? c : e, peak_y = std::max(fc, fe);
     for (int it = 0; it < 80 && b - a > 1e-15 * std::max(1.0, std::abs(a)); ++it) {
       if (fc >= fe) {
         b = e;
@@ -371,35 +568,66 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
         fe = fc;
         c = b - g * (b - a);
         fc = f(c);
+        if (fc > peak_y) {
+          peak_y = fc;
+          peak_x = c;
+        }
       } else {
         a = c;
         c = e;
         fc = fe;
         e = a + g * (b - a);
         fe = f(e);
+        if (fe > peak_y) {
+          peak_y = fe;
+          peak_x = e;
+        }
       }
     }
-    ymax = std::max({ymax, fc, fe});
-  }
-  const auto high = [&](double x) { return f(x) >= ymax - tol; };
-  int first = -1, last = -1, first_end = -1;
-  bool in_first = false;
-  for (int i = 0; i <= n; ++i) {
-    if (high(lo + i * dx)) {
-      if (first < 0) {
-        first = i;
-        in_first = true;
-      }
-      last = i;
-      if (in_first) first_end = i;
-    } else if (first >= 0) {
-      in_first = false;
+    if (peak_y > ymax) {
+      ymax = peak_y;
+      xbest = peak_x;
+      extra[n_extra++] = peak_x;  // room for k_maximum_peaks of them
     }
   }
-  // Refines a boundary between a low sample and a high one.
+  std::sort(extra, extra + n_extra);
+
+  // 3. The band [M - tolerance, M]: f(xbest) = M, so at least one point is high.
+  const double floor = ymax - k_maximum_tolerance;
+  const auto high = [&](double x) { return f(x) >= floor; };
+  double before_first = k_nan, first = k_nan, run_end = k_nan, after_run = k_nan;
+  double last = k_nan, after_last = k_nan;
+  {
+    ScanPoints points(lo, hi, extra, n_extra);
+    double previous = k_nan, x;
+    bool in_run = false;
+    while (points.next(x)) {
+      if (high(x)) {
+        if (std::isnan(first)) {
+          first = x;
+          before_first = previous;
+          in_run = true;
+        }
+        if (in_run) run_end = x;
+        last = x;
+        after_last = k_nan;
+      } else {
+        if (in_run) {
+          in_run = false;
+          after_run = x;
+        }
+        if (!std::isnan(last) && std::isnan(after_last)) after_last = x;
+      }
+      previous = x;
+    }
+  }
+  if (std::isnan(first)) return xbest;  // not reached: f(xbest) >= floor
+  // Moves from a high point towards a low one, to the last high point found.
   const auto edge = [&](double low_x, double high_x) {
+    if (std::isnan(low_x)) return high_x;
     for (int it = 0; it < 60; ++it) {
       const double m = 0.5 * (low_x + high_x);
+      if (!(m != low_x && m != high_x)) break;
       if (high(m)) {
         high_x = m;
       } else {
@@ -408,17 +636,24 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
     }
     return high_x;
   };
-  const double smallest = first > 0 ? edge(lo + (first - 1) * dx, lo + first * dx) : lo;
-  const double largest = last < n ? edge(lo + (last + 1) * dx, lo + last * dx) : hi;
-  const double first_plateau_end =
-      first_end < n ? edge(lo + (first_end + 1) * dx, lo + first_end * dx) : hi;
   switch (d) {
     case Defuzzifier::smallest_of_maximum:
-      return smallest;
+      return edge(before_first, first);
     case Defuzzifier::largest_of_maximum:
-      return largest;
-    default:
-      return 0.5 * (smallest + first_plateau_end);
+      return edge(after_last, last);
+    default: {
+      const double smallest = edge(before_first, first);
+      const double plateau_end = edge(after_run, run_end);
+      const double mid = 0.5 * (smallest + plateau_end);
+      if (high(mid)) return mid;
+      double best =
+          std::abs(smallest - mid) <= std::abs(plateau_end - mid) ? smallest : plateau_end;
+      ScanPoints points(lo, hi, extra, n_extra);
+      for (double x; points.next(x) && x <= plateau_end;) {
+        if (x >= smallest && std::abs(x - mid) < std::abs(best - mid) && high(x)) best = x;
+      }
+      return best;
+    }
   }
 }
 
@@ -505,6 +740,12 @@ double weighted(const Engine::Impl& im, std::size_t o, std::span<const Activated
     sum_w += a.degree;
   }
   if (co.defuzzifier == Defuzzifier::weighted_sum) return sum_wz;
+  if (im.fuzzylite) {
+    // Degrees <= 0 count too (see trigger()): fuzzylite divides by any
+    // nonzero total; an overflowing quotient is no result.
+    const double q = sum_wz / sum_w;
+    return sum_w != 0.0 && std::isfinite(q) ? q : k_nan;
+  }
   return sum_w > 0.0 ? sum_wz / sum_w : k_nan;
 }
 
@@ -524,8 +765,12 @@ double defuzzify(const Engine::Impl& im, std::size_t o, std::span<const Activate
   for (std::size_t j = 0; exact && j < acts.size(); ++j) {
     const std::size_t vertices = im.poly_end[acts[j].term] - im.poly_begin[acts[j].term];
     breakpoints += 2 * vertices;
-    exact = vertices > 0 && (acts[j].implication == TNorm::minimum ||
-                             acts[j].implication == TNorm::algebraic_product);
+    exact = vertices > 0 &&
+            (acts[j].implication == TNorm::minimum ||
+             acts[j].implication == TNorm::algebraic_product) &&
+            // A degree <= 0 (compatibility: fuzzylite only) subtracts under the
+            // sums, which the sweep (non-negative lines) does not represent.
+            (acts[j].degree > 0.0 || co.aggregation == SNorm::maximum);
   }
   // Never overrun the scratch sized at compile time (quadrature needs none).
   exact = exact && breakpoints <= im.n_breakpoints;
@@ -539,13 +784,15 @@ double defuzzify(const Engine::Impl& im, std::size_t o, std::span<const Activate
         return exact_maximum(im, o, acts, s, d);
     }
   }
+  double lo = co.min, hi = co.max;
+  narrow_to_support(im, acts, lo, hi);
   switch (d) {
     case Defuzzifier::centroid:
-      return quadrature_centroid(f, co.min, co.max);
+      return quadrature_centroid(f, lo, hi);
     case Defuzzifier::bisector:
-      return quadrature_bisector(f, co.min, co.max);
+      return quadrature_bisector(f, lo, hi);
     default:
-      return refined_maximum(f, co.min, co.max, d);
+      return refined_maximum(f, lo, hi, d);
   }
 }
 

@@ -251,12 +251,24 @@ void compile(Engine::Impl& im) {
   im.n_activated = acts;
   im.n_breakpoints = breakpoints;
   im.n_sweep = sweep;
+  // fuzzylite's highest/lowest order needs a heap of rule indices; every other
+  // engine keeps the scratch it had.
+  im.n_order = 0;
+  if (im.fuzzylite) {
+    for (const detail::CompiledBlock& b : im.blocks) {
+      if (b.activation.kind == Activation::Kind::highest ||
+          b.activation.kind == Activation::Kind::lowest) {
+        im.n_order = std::max<std::size_t>(im.n_order, b.rule_end - b.rule_begin);
+      }
+    }
+  }
   const std::size_t doubles = im.inputs.size() + im.outputs.size() + im.input_terms.size() +
                               2 * im.rules.size() + im.n_breakpoints + 2 * im.n_sweep;
   std::size_t bytes = align_up(doubles * sizeof(double), 64);
   bytes += align_up(acts * sizeof(detail::Activated), 64);
   bytes += align_up((im.n_sweep + im.outputs.size()) * sizeof(std::uint32_t), 64);
   bytes += align_up(im.output_terms.size() * sizeof(std::int32_t), 64);
+  bytes += align_up(im.n_order * sizeof(std::uint32_t), 64);
   im.scratch_bytes = bytes + 64;
 }
 
@@ -325,6 +337,9 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
   p += outputs.size() * sizeof(std::uint32_t);
   p = align64(p);
   s.slots = reinterpret_cast<std::int32_t*>(p);
+  p += output_terms.size() * sizeof(std::int32_t);
+  p = align64(p);
+  s.order = reinterpret_cast<std::uint32_t*>(p);
   return s;
 }
 
@@ -476,6 +491,36 @@ void activate(const CompiledBlock& b, const double* strength, double* act) noexc
   }
 }
 
+// fuzzylite's Highest / Lowest (Compatibility::fuzzylite). fuzzylite pushes
+// the rules with strength > 0, in rule order, into a std::priority_queue ordered
+// by strength (Highest: `a < b`, a max-heap; Lowest: `a > b`), then pops and
+// triggers `count` of them. Among equal strengths the heap, not the rule order,
+// decides which come out first. std::push_heap and std::pop_heap are the
+// algorithm std::priority_queue runs, so they reproduce its order exactly. Sets
+// activations[r] and returns the popped rules in pop order: order[n - 1],
+// order[n - 2], ..., order[n - popped] (pop_heap moves the top to the end).
+void activate_ranked_fuzzylite(const CompiledBlock& b, const double* strength, double* act,
+                               std::uint32_t* order, std::uint32_t& n,
+                               std::uint32_t& popped) noexcept {
+  const bool highest = b.activation.kind == Activation::Kind::highest;
+  const auto by_strength = [&](std::uint32_t x, std::uint32_t y) {
+    return highest ? strength[x] < strength[y] : strength[x] > strength[y];
+  };
+  n = 0;
+  for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+    act[r] = 0.0;
+    if (!(strength[r] > 0.0)) continue;
+    order[n++] = r;
+    std::push_heap(order, order + n, by_strength);
+  }
+  popped = 0;
+  for (std::uint32_t size = n; size > 0 && popped < static_cast<std::uint32_t>(b.activation.count);
+       --size, ++popped) {
+    std::pop_heap(order, order + size, by_strength);
+    act[order[size - 1]] = strength[order[size - 1]];
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -492,7 +537,10 @@ void trigger(const Engine::Impl& im, std::size_t r, double a, Scratch& s) noexce
     double d = im.fuzzylite ? carried : a;
     if (cc.hedge_count != 0) d = apply_hedges(im, cc.hedge_offset, cc.hedge_count, d);
     carried = d;
-    if (!(d > 0.0)) continue;
+    // A degree <= 0 (hedges can give one: `extremely` of a strength 2 from an
+    // unbounded-sum `or` is -1) activates nothing; fuzzylite adds it all the
+    // same, and so does Compatibility::fuzzylite (a NaN degree excepted).
+    if (!(d > 0.0) && !(im.fuzzylite && !std::isnan(d))) continue;
     Activated* acts = s.activated + co.act_offset;
     std::uint32_t& n = s.counts[cc.output];
     // Activations of one term combine exactly when the aggregation allows
@@ -601,6 +649,17 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
     }
     for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
       s.strengths[r] = strength(im, r, any_nan, s);
+    }
+    if (im.fuzzylite && (b.activation.kind == Activation::Kind::highest ||
+                         b.activation.kind == Activation::Kind::lowest)) {
+      // fuzzylite triggers the rules in the order it pops them.
+      std::uint32_t n = 0, popped = 0;
+      activate_ranked_fuzzylite(b, s.strengths, s.activations, s.order, n, popped);
+      for (std::uint32_t k = 0; k < popped; ++k) {
+        const std::uint32_t r = s.order[n - 1 - k];
+        trigger(im, r, s.activations[r], s);
+      }
+      continue;
     }
     activate(b, s.strengths, s.activations);
     for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {

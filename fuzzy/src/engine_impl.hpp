@@ -108,6 +108,8 @@ struct Scratch {
   std::uint32_t* cursors = nullptr;
   std::uint32_t* counts = nullptr;  ///< activations per output
   std::int32_t* slots = nullptr;    ///< [output term] merge slots
+  /// fuzzylite's highest/lowest (Compatibility::fuzzylite): the heap of rules.
+  std::uint32_t* order = nullptr;
 };
 
 }  // namespace fuzzy::detail
@@ -141,6 +143,7 @@ struct Engine::Impl {
   std::size_t n_activated = 0;
   std::size_t n_breakpoints = 0;
   std::size_t n_sweep = 0;
+  std::size_t n_order = 0;  ///< rules of the largest highest/lowest block, under fuzzylite only
   std::size_t scratch_bytes = 0;
 
   /// Lays the scratch arrays out in `buffer` (scratch_bytes long, 64-aligned).
