@@ -283,6 +283,29 @@ void narrow_to_support(const Engine::Impl& im, std::span<const Activated> acts, 
   }
 }
 
+// Where the activated terms have their features: the hull of their parameters
+// (centres, edges, widths), widened by half its width on each side, within
+// [lo, hi]. True when that window is under a quarter of [lo, hi]: then a
+// uniform grid over [lo, hi] is too coarse to see the features (a bell or a
+// sigmoid in a range of [-1e100, 1e100]), and the window gets a grid of its
+// own. False otherwise, and nothing changes for ordinary ranges.
+bool feature_window(const AggregatedFunction& f, double lo, double hi, double& a,
+                    double& b) noexcept {
+  double p0 = std::numeric_limits<double>::infinity(), p1 = -p0;
+  for (const Activated& act : f.acts) {
+    const Term& t = f.im.spec.outputs[f.o].terms[act.term - f.im.outputs[f.o].term_begin];
+    for (double v : t.params) {
+      p0 = std::min(p0, v);
+      p1 = std::max(p1, v);
+    }
+  }
+  if (!(p1 >= p0)) return false;
+  const double pad = std::max(0.5 * (p1 - p0), 1e-300);
+  a = std::max(lo, p0 - pad);
+  b = std::min(hi, p1 + pad);
+  return b > a && b - a < 0.25 * (hi - lo);
+}
+
 // Which activation is the maximum (for the maximum aggregation) and which
 // activations are clipped by their degree, as one number.
 std::uint64_t regime(const AggregatedFunction& f, double x) noexcept {
@@ -314,6 +337,13 @@ std::size_t adaptive(AggregatedFunction& f, double lo, double hi, QuadPanel* pan
   for (std::size_t i = 0; i <= k_initial_panels; ++i) {
     add(i == k_initial_panels ? hi : lo + (hi - lo) * static_cast<double>(i) / k_initial_panels);
   }
+  double wa = 0.0, wb = 0.0;
+  const bool window = feature_window(f, lo, hi, wa, wb);
+  if (window) {
+    for (std::size_t i = 0; i <= k_initial_panels; ++i) {
+      add(wa + (wb - wa) * static_cast<double>(i) / k_initial_panels);
+    }
+  }
   for (const Activated& a : f.acts) {
     const Term& t = f.im.spec.outputs[f.o].terms[a.term - f.im.outputs[f.o].term_begin];
     for (double v : t.params) {
@@ -322,11 +352,14 @@ std::size_t adaptive(AggregatedFunction& f, double lo, double hi, QuadPanel* pan
   }
   // The regime is sampled on a uniform grid merged with the ends so far (so
   // a narrow term is sampled at its centre); each change is bisected.
-  double samples[k_regime_samples + k_max_cuts + 1];
+  double samples[2 * (k_regime_samples + 1) + k_max_cuts];
   std::size_t n_samples = 0;
   for (std::size_t i = 0; i <= k_regime_samples; ++i) {
     samples[n_samples++] =
         i == k_regime_samples ? hi : lo + (hi - lo) * static_cast<double>(i) / k_regime_samples;
+  }
+  for (std::size_t i = 0; window && i <= k_regime_samples; ++i) {
+    samples[n_samples++] = wa + (wb - wa) * static_cast<double>(i) / k_regime_samples;
   }
   for (std::size_t i = 0; i < n_ends; ++i) samples[n_samples++] = ends[i];
   std::sort(samples, samples + n_samples);
@@ -448,7 +481,8 @@ double quadrature_bisector(AggregatedFunction& f, double lo, double hi) noexcept
 // and found within k_maximum_tolerance of M, the largest value found:
 // 1. scan 2001 uniform points merged with the parameters of the activated
 //    terms (their centres, edges and corners, where a narrow peak or a jump
-//    sits);
+//    sits), and 2001 more over the terms' window when it is narrow compared
+//    with the range (see feature_window);
 // 2. refine every local maximum of the scan that might reach M (its value plus
 //    its larger drop to a neighbour bounds a smooth peak or a corner between
 //    the neighbours) by golden-section search between its neighbours; the
@@ -465,22 +499,36 @@ constexpr int k_maximum_samples = 2000;
 constexpr std::size_t k_maximum_params = 192;
 constexpr std::size_t k_maximum_peaks = 8;
 
-// The scanned points in ascending order, without repeats: the uniform grid
-// merged with the sorted `extra` points.
+// The scanned points in ascending order, without repeats: a uniform grid over
+// [lo, hi], a second one over the feature window when there is one, and the
+// sorted `extra` points.
 class ScanPoints {
  public:
-  ScanPoints(double lo, double hi, const double* extra, std::size_t n_extra) noexcept
-      : lo_(lo), hi_(hi), dx_((hi - lo) / k_maximum_samples), extra_(extra), n_extra_(n_extra) {}
+  struct Grid {
+    double lo = 0.0, hi = 0.0, dx = 0.0;
+    int i = k_maximum_samples + 1;  // exhausted unless set
+    double at() const noexcept { return i == k_maximum_samples ? hi : lo + i * dx; }
+    bool left() const noexcept { return i <= k_maximum_samples; }
+  };
+  static Grid grid(double lo, double hi) noexcept {
+    return Grid{lo, hi, (hi - lo) / k_maximum_samples, 0};
+  }
+  ScanPoints(Grid g0, Grid g1, const double* extra, std::size_t n_extra) noexcept
+      : g0_(g0), g1_(g1), extra_(extra), n_extra_(n_extra) {}
   bool next(double& x) noexcept {
     for (;;) {
-      const bool grid_left = i_ <= k_maximum_samples;
-      if (!grid_left && j_ >= n_extra_) return false;
-      const double g = i_ == k_maximum_samples ? hi_ : lo_ + i_ * dx_;
-      if (grid_left && (j_ >= n_extra_ || g <= extra_[j_])) {
-        x = g;
-        ++i_;
+      const double c0 = g0_.left() ? g0_.at() : k_inf, c1 = g1_.left() ? g1_.at() : k_inf;
+      const double c2 = j_ < n_extra_ ? extra_[j_] : k_inf;
+      if (!g0_.left() && !g1_.left() && j_ >= n_extra_) return false;
+      if (g0_.left() && c0 <= c1 && c0 <= c2) {
+        x = c0;
+        ++g0_.i;
+      } else if (g1_.left() && c1 <= c2) {
+        x = c1;
+        ++g1_.i;
       } else {
-        x = extra_[j_++];
+        x = c2;
+        ++j_;
       }
       if (!(x == last_)) {
         last_ = x;
@@ -490,10 +538,10 @@ class ScanPoints {
   }
 
  private:
-  double lo_, hi_, dx_;
+  static constexpr double k_inf = std::numeric_limits<double>::infinity();
+  Grid g0_, g1_;
   const double* extra_;
   std::size_t n_extra_;
-  int i_ = 0;
   std::size_t j_ = 0;
   double last_ = k_nan;
 };
@@ -508,6 +556,10 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
     }
   }
   std::sort(extra, extra + n_extra);
+  const ScanPoints::Grid g0 = ScanPoints::grid(lo, hi);
+  ScanPoints::Grid g1;
+  double wa = 0.0, wb = 0.0;
+  if (feature_window(f, lo, hi, wa, wb)) g1 = ScanPoints::grid(wa, wb);
 
   // 1. Scan, keeping the most promising local maxima (by their bound).
   struct Candidate {
@@ -528,7 +580,7 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
   };
   double ymax = -1.0, xbest = lo;
   {
-    ScanPoints points(lo, hi, extra, n_extra);
+    ScanPoints points(g0, g1, extra, n_extra);
     double xp = k_nan, yp = 0.0, xc = k_nan, yc = 0.0, x;
     const auto local = [&](bool has_next, double xn, double yn) {
       const bool has_prev = !std::isnan(xp);
@@ -598,7 +650,7 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
   double before_first = k_nan, first = k_nan, run_end = k_nan, after_run = k_nan;
   double last = k_nan, after_last = k_nan;
   {
-    ScanPoints points(lo, hi, extra, n_extra);
+    ScanPoints points(g0, g1, extra, n_extra);
     double previous = k_nan, x;
     bool in_run = false;
     while (points.next(x)) {
@@ -648,7 +700,7 @@ double refined_maximum(AggregatedFunction& f, double lo, double hi, Defuzzifier 
       if (high(mid)) return mid;
       double best =
           std::abs(smallest - mid) <= std::abs(plateau_end - mid) ? smallest : plateau_end;
-      ScanPoints points(lo, hi, extra, n_extra);
+      ScanPoints points(g0, g1, extra, n_extra);
       for (double x; points.next(x) && x <= plateau_end;) {
         if (x >= smallest && std::abs(x - mid) < std::abs(best - mid) && high(x)) best = x;
       }

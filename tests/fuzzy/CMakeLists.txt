@@ -17,3 +17,5 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # operator new (malloc); GCC sees only the new/free pair once inlined.
   target_compile_options(test_threads_alloc PRIVATE -Wno-mismatched-new-delete)
 endif()
+# Issue #12: the maximum methods' band, wide ranges, fuzzylite's ties and degrees <= 0.
+fuzzynav_add_test(test_defuzzify_guarantees test_defuzzify_guarantees.cpp LIBS ${libs})
