@@ -730,7 +730,10 @@ double sampled(AggregatedFunction& f, double lo, double hi, int resolution,
         area += y;
         moment += y * x;
       }
-      return area > 0.0 ? moment / area : k_nan;
+      // The clamp changes nothing for a set >= 0 (a mean of the midpoints);
+      // it keeps a set with negative parts (a degree < 0 under a sum,
+      // compatibility: fuzzylite only) inside the range.
+      return area > 0.0 ? std::clamp(moment / area, lo, hi) : k_nan;
     }
     case Defuzzifier::bisector: {
       int counter = resolution, left = 0, right = 0;
@@ -747,7 +750,8 @@ double sampled(AggregatedFunction& f, double lo, double hi, int resolution,
         }
       }
       const double total = left_area + right_area;
-      return total > 0.0 ? (left_area * x_right + right_area * x_left) / total : k_nan;
+      return total > 0.0 ? std::clamp((left_area * x_right + right_area * x_left) / total, lo, hi)
+                         : k_nan;
     }
     case Defuzzifier::smallest_of_maximum:
     case Defuzzifier::largest_of_maximum:

@@ -353,6 +353,28 @@ TEST(FuzzyliteSemantics, ConsequentOfDegreeBelowZero) {
   }
 }
 
+// Under a sum a degree < 0 lowers the set (fuzzylite's Aggregated::membership
+// adds I(-1, mu) = -1 for minimum): the centroid and bisector must still be in
+// the range or the default, sampled (resolution) or integrated.
+TEST(FuzzyliteSemantics, DegreeBelowZeroUnderASumStaysInTheRange) {
+  for (Defuzzifier d :
+       {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum}) {
+    for (SNorm agg : {SNorm::unbounded_sum, SNorm::bounded_sum, SNorm::algebraic_sum}) {
+      for (int resolution : {0, 200}) {
+        fuzzy::EngineSpec s = negative_degree(Compatibility::fuzzylite, d);
+        s.outputs[0].aggregation = agg;
+        s.outputs[0].terms[1] = fuzzy::Term{"H", Shape::gaussian, {25, 3}, 1.0};
+        if (resolution > 0) s.outputs[0].resolution = resolution;
+        const fuzzy::Engine engine(s);
+        for (int i = 0; i <= 100; ++i) {
+          const double y = engine.evaluate(std::vector<double>{i / 100.0})[0];
+          EXPECT_TRUE(std::isnan(y) || (y >= 0 && y <= 30)) << y << " at x = " << i / 100.0;
+        }
+      }
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Properties on random rulebases of every shape an integral output can hold.
 
