@@ -54,6 +54,7 @@ if(FUZZYNAV_BUILD_TESTS)
   enable_testing()
 endif()
 
+add_subdirectory(support)
 add_subdirectory(fuzzy)
 if(FUZZYNAV_BUILD_UAV)
   add_subdirectory(uav)

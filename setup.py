@@ -3,8 +3,9 @@
     python3 -m pip install --no-build-isolation .
 
 uses the setuptools and pybind11 that Debian ships (python3-setuptools, python3-pybind11 or
-pybind11-dev) and needs no network. The engine (fuzzy/src), the UAV module (uav/src) and the
-bindings (bindings/) are compiled into ``fuzzynav._core`` with -std=c++20 -O2; the rulebases
+pybind11-dev) and needs no network. The internal support library (support/src), the engine
+(fuzzy/src), the UAV module (uav/src) and the bindings (bindings/) are compiled into
+``fuzzynav._core`` with -std=c++20 -O2; the rulebases
 (rules/) and the scenarios (uav/scenarios/) are copied into ``fuzzynav/data``.
 
 Environment: FUZZYNAV_BUILD_DIR, the setuptools build directory (default build/setuptools, so
@@ -50,8 +51,12 @@ VERSION = _version()
 
 ext = extension_type(
     "fuzzynav._core",
-    sources=_sources("bindings/*.cpp") + _sources("fuzzy/src/*.cpp") + _sources("uav/src/*.cpp"),
+    sources=_sources("bindings/*.cpp")
+    + _sources("support/src/*.cpp")
+    + _sources("fuzzy/src/*.cpp")
+    + _sources("uav/src/*.cpp"),
     include_dirs=[
+        os.path.join(ROOT, "support", "include"),
         os.path.join(ROOT, "fuzzy", "include"),
         os.path.join(ROOT, "uav", "include"),
         os.path.join(ROOT, "fuzzy", "src"),

@@ -29,6 +29,18 @@ function(fuzzynav_install_module target include_dir)
           RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT fuzzynav_runtime)
 endfunction()
 
+# The internal support library (support/) is no public API: its headers are not installed.
+# A static libfuzzynav_fuzzy.a still needs its archive at link time, so static builds install
+# the archive alone, as the link-only dependency fuzzynav::support_internal; shared builds
+# have it inside the shared libraries (hidden symbols) and install nothing of it.
+get_target_property(fuzzynav_fuzzy_type fuzzynav_fuzzy TYPE)
+if(fuzzynav_fuzzy_type STREQUAL "STATIC_LIBRARY")
+  install(TARGETS fuzzynav_support
+          EXPORT fuzzynavTargets
+          ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT fuzzynav_development)
+endif()
+unset(fuzzynav_fuzzy_type)
+
 fuzzynav_install_module(fuzzynav_fuzzy "${PROJECT_SOURCE_DIR}/fuzzy/include")
 if(TARGET fuzzynav_uav)
   fuzzynav_install_module(fuzzynav_uav "${PROJECT_SOURCE_DIR}/uav/include")

@@ -9,7 +9,7 @@ endif()
 
 set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 # The libraries get libFuzzer's coverage instrumentation and the sanitizers.
-foreach(lib fuzzynav_fuzzy fuzzynav_uav)
+foreach(lib fuzzynav_support fuzzynav_fuzzy fuzzynav_uav)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitizers})
   endif()

@@ -31,7 +31,7 @@ target_include_directories(fuzzynav_fuzzy
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fuzzynav_fuzzy
   PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE fuzzynav_support nlohmann_json::nlohmann_json Threads::Threads)
 
 if(FUZZYNAV_BUILD_TOOLS)
   add_subdirectory(tools)

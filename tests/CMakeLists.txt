@@ -7,6 +7,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 COMPONENTS Interpreter)
 
+add_subdirectory(support)
 add_subdirectory(fuzzy)
 if(TARGET fuzzynav_uav)
   add_subdirectory(uav)

@@ -21,7 +21,7 @@ target_include_directories(fuzzynav_uav
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fuzzynav_uav PUBLIC fuzzynav::fuzzy Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fuzzynav_uav PUBLIC fuzzynav::fuzzy Eigen3::Eigen PRIVATE fuzzynav_support nlohmann_json::nlohmann_json)
 
 if(FUZZYNAV_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -20,6 +20,7 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/interop.hpp>
 #include <fuzzy/rule.hpp>
+#include <support/text.hpp>
 
 #include "interop_common.hpp"
 
@@ -581,7 +582,8 @@ std::string one_line(const std::string& s, std::string_view what) {
 }  // namespace
 
 EngineSpec from_fcl(std::string_view text, std::string_view source, const ImportOptions& options) {
-  return FclReader(text, source, options).run();
+  // A UTF-8 byte-order mark (written by some Windows editors) is not part of the text.
+  return FclReader(fuzzynav::support::strip_utf8_bom(text), source, options).run();
 }
 
 std::string to_fcl(const EngineSpec& spec) {

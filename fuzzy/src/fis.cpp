@@ -22,6 +22,7 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/interop.hpp>
 #include <fuzzy/rule.hpp>
+#include <support/text.hpp>
 
 #include "interop_common.hpp"
 
@@ -672,7 +673,8 @@ std::string rule_line(const EngineSpec& spec, const std::string& text) {
 }  // namespace
 
 EngineSpec from_fis(std::string_view text, std::string_view source, const ImportOptions& options) {
-  return FisReader(text, source, options).run();
+  // A UTF-8 byte-order mark (written by some Windows editors) is not part of the text.
+  return FisReader(fuzzynav::support::strip_utf8_bom(text), source, options).run();
 }
 
 std::string to_fis(const EngineSpec& spec) {

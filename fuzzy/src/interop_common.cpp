@@ -15,9 +15,25 @@
 #include <fuzzy/json.hpp>
 #include <fuzzy/rule.hpp>
 
-#include "file_io.hpp"
+#include <support/file.hpp>
 
 namespace fuzzy::detail {
+
+std::string read_rulebase_file(const std::filesystem::path& path) {
+  try {
+    return fuzzynav::support::read_file(path, "rulebase file");
+  } catch (const fuzzynav::support::FileError& e) {
+    throw Error(e.what());
+  }
+}
+
+void write_rulebase_file(const std::filesystem::path& path, std::string_view text) {
+  try {
+    fuzzynav::support::write_file(path, text);
+  } catch (const fuzzynav::support::FileError& e) {
+    throw Error(e.what());
+  }
+}
 
 std::string pascal_case(std::string_view kebab) {
   std::string out;
@@ -269,7 +285,7 @@ Format resolve_format(const std::filesystem::path& path, std::optional<Format> f
 EngineSpec load(const std::filesystem::path& path, std::optional<Format> format,
                 const ImportOptions& options) {
   const Format f = resolve_format(path, format);
-  const std::string text = detail::read_file(path);
+  const std::string text = detail::read_rulebase_file(path);
   return parse(text, f, path.string(), options);
 }
 
@@ -281,7 +297,7 @@ void save(const EngineSpec& spec, const std::filesystem::path& path, std::option
   } catch (const Error& e) {
     throw Error(path.string() + ": " + e.what());
   }
-  detail::write_file_atomically(path, text);
+  detail::write_rulebase_file(path, text);
 }
 
 }  // namespace fuzzy

@@ -3,6 +3,7 @@
 // Helpers shared by the FLL, FIS and FCL readers and writers. Internal.
 
 #include <cstddef>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <span>
@@ -14,6 +15,13 @@
 #include <fuzzy/interop.hpp>
 
 namespace fuzzy::detail {
+
+/// The whole rulebase file (support::read_file, at most 64 MiB; docs/limits.md).
+/// @throws Error "path: cannot open: reason", "path: file larger than 64 MiB ...".
+std::string read_rulebase_file(const std::filesystem::path& path);
+/// Writes a saved rulebase with support::write_file: atomically to a regular file or a
+/// new path, straight to a device or FIFO, "-" to stdout. @throws Error "path: cannot write: ...".
+void write_rulebase_file(const std::filesystem::path& path, std::string_view text);
 
 /// "gaussian-product" -> "GaussianProduct" (fuzzylite's class names).
 std::string pascal_case(std::string_view kebab);

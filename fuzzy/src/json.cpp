@@ -1,35 +1,27 @@
-// The JSON rulebase format: loading (with located errors), saving (readable,
-// every field explicit) and the file helpers. The format is described by
+// The JSON rulebase format: loading (with located errors) and saving (readable,
+// every field explicit). The format is described by
 // rules/rulebase.schema.json and docs/json-format.md.
 
 #include <fuzzy/json.hpp>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <limits>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <tuple>
 #include <unordered_set>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
-
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
+#include <support/json_location.hpp>
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/hedge.hpp>
@@ -38,7 +30,7 @@
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
 
-#include "file_io.hpp"
+#include "interop_common.hpp"
 #include "suggest.hpp"
 
 namespace fuzzy::detail {
@@ -48,8 +40,6 @@ using Json = nlohmann::ordered_json;
 using Keys = std::span<const std::string_view>;
 
 constexpr std::string_view k_schema_file = "rulebase.schema.json";
-/// Longest rendering of a value quoted in a message.
-constexpr std::size_t k_preview_chars = 60;
 /// Saved files put a value on one line when it fits in this many columns.
 constexpr std::size_t k_line_width = 100;
 /// Doubles with a magnitude below this are exact integers and written as such.
@@ -89,29 +79,7 @@ constexpr std::array<Activation::Comparison, 6> k_comparisons = {
 // ---------------------------------------------------------------------------
 // Messages
 
-/// One reference token of a JSON pointer (RFC 6901: `~` -> `~0`, `/` -> `~1`).
-std::string pointer_token(std::string_view key) {
-  std::string out;
-  out.reserve(key.size());
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string child(const std::string& pointer, std::string_view key) {
-  return pointer + "/" + pointer_token(key);
-}
-
-std::string child(const std::string& pointer, std::size_t index) {
-  return pointer + "/" + std::to_string(index);
-}
+using fuzzynav::support::json_pointer::child;
 
 /// Length of the valid UTF-8 sequence starting at text[i], or 0.
 std::size_t utf8_length(std::string_view text, std::size_t i) {
@@ -161,45 +129,7 @@ std::string quote(std::string_view name) {
   throw Error(printable((pointer.empty() ? std::string("(root)") : pointer) + ": " + what));
 }
 
-std::string dump_scalar(const Json& value) {
-  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
-// A bounded rendering: long or deeply nested values are cut with "...".
-void preview_into(std::string& out, const Json& value, int depth) {
-  if (out.size() > k_preview_chars) return;
-  if (value.is_array() || value.is_object()) {
-    const bool object = value.is_object();
-    out += object ? '{' : '[';
-    if (depth >= 3 && !value.empty()) {
-      out += "...";
-    } else {
-      bool first = true;
-      for (auto it = value.begin(); it != value.end() && out.size() <= k_preview_chars; ++it) {
-        if (!first) out += ", ";
-        first = false;
-        if (object) out += dump_scalar(Json(it.key())) + ": ";
-        preview_into(out, *it, depth + 1);
-      }
-    }
-    out += object ? '}' : ']';
-  } else {
-    out += dump_scalar(value);
-  }
-}
-
-std::string preview(const Json& value) {
-  std::string out;
-  preview_into(out, value, 0);
-  if (out.size() > k_preview_chars) {
-    std::size_t cut = k_preview_chars;
-    // Never cut inside a UTF-8 sequence.
-    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0U) == 0x80U) --cut;
-    out.resize(cut);
-    out += "...";
-  }
-  return out;
-}
+std::string preview(const Json& value) { return fuzzynav::support::json_preview(value); }
 
 std::string_view type_phrase(const Json& value) {
   switch (value.type()) {
@@ -288,7 +218,7 @@ class DocumentBuilder {
   bool key(string_t& name) {
     // A set per object: ordered_json looks keys up linearly.
     if (!stack_.back().keys.insert(name).second) {
-      duplicate_ = open_pointer() + "/" + pointer_token(name) + ": duplicate key " + quote(name);
+      duplicate_ = child(open_pointer(), name) + ": duplicate key " + quote(name);
       return false;
     }
     key_ = std::move(name);
@@ -366,32 +296,10 @@ class DocumentBuilder {
   std::string duplicate_;
 };
 
-/// "line:column" (1-based, columns in characters) of the character read last
-/// when nlohmann stopped; `position` counts the characters read, that one included.
-std::string line_column(std::string_view text, std::size_t position) {
-  const std::size_t index = std::min(position == 0 ? 0 : position - 1, text.size());
-  std::size_t line = 1;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < index; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  std::size_t column = 1;
-  for (std::size_t i = line_start; i < index; ++i) {
-    if ((static_cast<unsigned char>(text[i]) & 0xC0U) != 0x80U) ++column;
-  }
-  return std::to_string(line) + ":" + std::to_string(column);
-}
+using fuzzynav::support::line_column;
 
 Json parse_document(std::string_view text) {
-  // nlohmann's lexer takes a NUL byte for the end of the input and would
-  // silently ignore whatever follows it; JSON text never contains one.
-  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    throw Error(line_column(text, nul + 1) +
-                ": malformed JSON: a NUL byte (JSON text cannot contain one)");
-  }
+  if (const auto nul = fuzzynav::support::nul_byte_error(text)) throw Error(*nul);
   DocumentBuilder builder;
   if (Json::sax_parse(text.begin(), text.end(), &builder)) return std::move(builder.document());
   if (builder.syntax_error()) {
@@ -981,81 +889,7 @@ void write_pretty(std::string& out, const Json& value, std::size_t indent, std::
   out += object ? '}' : ']';
 }
 
-// ---------------------------------------------------------------------------
-// Files
-
-std::string system_message() { return std::generic_category().message(errno); }
-
 }  // namespace
-
-std::string read_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw Error(path.string() + ": cannot read: is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot open: " + system_message());
-  // Read in chunks, never past the limit: the size a device reports means nothing.
-  std::string text;
-  std::array<char, 1 << 16> chunk{};
-  while (in) {
-    in.read(chunk.data(), chunk.size());
-    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > k_max_file_size) {
-      throw Error(path.string() + ": file larger than " + std::to_string(k_max_file_size >> 20U) +
-                  " MiB (the limit of a rulebase file)");
-    }
-  }
-  if (in.bad()) throw Error(path.string() + ": cannot read: " + system_message());
-  return text;
-}
-
-namespace {
-std::string random_suffix() {
-  std::random_device device;
-  std::uniform_int_distribution<std::uint64_t> digits;
-  std::array<char, 17> hex{};
-  std::snprintf(hex.data(), hex.size(), "%016llx", static_cast<unsigned long long>(digits(device)));
-  return hex.data();
-}
-
-}  // namespace
-
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temporary;
-  std::FILE* file = nullptr;
-  for (int attempt = 0; attempt < 8 && file == nullptr; ++attempt) {
-    temporary = path;
-    temporary += ".tmp-" + random_suffix();
-    file = std::fopen(temporary.c_str(), "wbx");  // x: never an existing file
-    if (file == nullptr && errno != EEXIST) break;
-  }
-  if (file == nullptr) {
-    throw Error(path.string() + ": cannot create '" + temporary.string() +
-                "': " + system_message());
-  }
-  bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  ok = std::fflush(file) == 0 && ok;
-#if defined(__unix__) || defined(__APPLE__)
-  ok = ok && ::fsync(::fileno(file)) == 0;
-#endif
-  const std::string write_error = ok ? std::string() : system_message();
-  ok = std::fclose(file) == 0 && ok;
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(path.string() +
-                ": cannot write: " + (write_error.empty() ? system_message() : write_error));
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw Error(path.string() + ": cannot replace with '" + temporary.string() +
-                "': " + ec.message());
-  }
-}
-
 }  // namespace fuzzy::detail
 
 namespace fuzzy {
@@ -1073,7 +907,7 @@ EngineSpec from_json(std::string_view text) {
 }
 
 EngineSpec load_json(const std::filesystem::path& path) {
-  const std::string text = detail::read_file(path);
+  const std::string text = detail::read_rulebase_file(path);
   try {
     return from_json(text);
   } catch (const Error& e) {
@@ -1095,7 +929,7 @@ std::string to_json(const EngineSpec& spec) {
 
 void save_json(const EngineSpec& spec, const std::filesystem::path& path) {
   const std::string text = to_json(spec);  // fails before touching the disk
-  detail::write_file_atomically(path, text);
+  detail::write_rulebase_file(path, text);
 }
 
 }  // namespace fuzzy

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -155,6 +156,67 @@ TEST(HostileScenario, AFileBeyond64MiBOrADeviceIsRefused) {
   EXPECT_EQ(error_of([] { (void)uav::load_scenario("/dev/zero"); }),
             "/dev/zero: file larger than 64 MiB (the limit of a scenario file)");
   EXPECT_LT(seconds_since(start), k_time_bound_s);
+}
+
+// Issue #12 item 7: each limit's message says "got" once and names the field at fault.
+TEST(HostileScenario, LimitMessagesNameTheFieldAndTheValueOnce) {
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string text = k_scenario;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  std::string obstacles;
+  for (int i = 0; i < 1001; ++i) {
+    obstacles += std::string(i > 0 ? ", " : "") + R"({"shape": {"radius": 1}, "position": [)" +
+                 std::to_string(5000 + 3 * i) + ", 5000]}";
+  }
+  std::string text = k_scenario;
+  const std::size_t begin = text.find(R"("obstacles": [)");
+  const std::size_t end = text.find("],\n  \"duration\"");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  text.replace(begin, end + 1 - begin, R"("obstacles": [)" + obstacles + "]");
+  EXPECT_EQ(error_of([&] { (void)uav::scenario_from_json(text); }),
+            "scenario: /obstacles: at most 1000 obstacles, got 1001");
+
+  std::string vertices;
+  for (int k = 0; k < 1001; ++k) {
+    const double a = 6.283185307179586 * k / 1001;
+    vertices += std::string(k > 0 ? ", " : "") + "[" + std::to_string(10 * std::cos(a)) + ", " +
+                std::to_string(10 * std::sin(a)) + "]";
+  }
+  EXPECT_EQ(
+      error_of([&] {
+        (void)uav::scenario_from_json(with(R"({"vertices": [[-10, -10], [10, -10], [0, 10]]})",
+                                           R"({"vertices": [)" + vertices + "]}"));
+      }),
+      "scenario: /obstacles/1/shape/vertices: at most 1000 vertices, got 1001");
+
+  EXPECT_EQ(error_of([&] {
+              (void)uav::scenario_from_json(with(R"("step": 0.02)", R"("step": 1e-300)"));
+            }),
+            "scenario: /step: gives more than 1e6 steps over the duration, got 1e-300");
+  // A duration too long for any ordinary step is still the duration's fault.
+  EXPECT_EQ(error_of([&] {
+              (void)uav::scenario_from_json(with(R"("duration": 60)", R"("duration": 1e6)"));
+            }),
+            "scenario: /duration: gives more than 1e6 steps of the step, got 1e+06");
+}
+
+TEST(HostileScenario, ADirectoryIsNamedAsOne) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "fuzzynav-hostile-scenario-dir.json";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(error_of([&] { (void)uav::load_scenario(dir); }),
+            dir.string() + ": cannot read: is a directory");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HostileScenario, AByteOrderMarkIsAccepted) {
+  const uav::ScenarioSpec plain = uav::scenario_from_json(k_scenario);
+  const uav::ScenarioSpec marked = uav::scenario_from_json("\xEF\xBB\xBF" + k_scenario);
+  EXPECT_EQ(uav::scenario_to_json(marked), uav::scenario_to_json(plain));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include <support/text.hpp>
 #include <uav/error.hpp>
 
 namespace uav {
@@ -74,31 +75,7 @@ std::string sanitize_utf8(std::string_view s) {
 
 // Escaped for XML/HTML text and attribute values (after sanitize_utf8).
 std::string escape(std::string_view raw) {
-  const std::string s = sanitize_utf8(raw);
-  std::string out;
-  out.reserve(s.size() + 8);
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return fuzzynav::support::xml_escape(sanitize_utf8(raw));
 }
 
 // Percent-encoding of a relative URL: everything but unreserved characters and '/'.

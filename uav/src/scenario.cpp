@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <initializer_list>
 #include <iomanip>
 #include <limits>
@@ -12,69 +11,19 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <support/file.hpp>
+#include <support/json_location.hpp>
 
 namespace uav {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string child(const std::string& pointer, std::string_view key) {
-  std::string out = pointer + "/";
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+using fuzzynav::support::json_pointer::child;
 
-std::string child(const std::string& pointer, std::size_t index) {
-  return pointer + "/" + std::to_string(index);
-}
-
-constexpr std::size_t k_shown_chars = 60;
-/// The largest scenario file read (docs/limits.md).
-constexpr std::size_t k_max_file_size = std::size_t{64} << 20U;  // 64 MiB
-
-// Appends a rendering of `value` cut at about k_shown_chars and three levels:
-// never a full dump, which recurses once per level of a deeply nested value.
-void shown_into(std::string& out, const Json& value, int depth) {
-  if (out.size() > k_shown_chars) return;
-  if (!value.is_array() && !value.is_object()) {
-    out += value.dump();
-    return;
-  }
-  const bool object = value.is_object();
-  out += object ? '{' : '[';
-  if (depth >= 2 && !value.empty()) {
-    out += "...";
-  } else {
-    bool first = true;
-    for (auto it = value.begin(); it != value.end() && out.size() <= k_shown_chars; ++it) {
-      if (!first) out += ", ";
-      first = false;
-      if (object) out += Json(it.key()).dump() + ": ";
-      shown_into(out, *it, depth + 1);
-    }
-  }
-  out += object ? '}' : ']';
-}
-
-/// A short rendering of a JSON value for messages.
+/// A short rendering of a JSON value for messages: at most 60 characters, two levels.
 std::string shown(const Json& value) {
-  std::string s;
-  shown_into(s, value, 0);
-  if (s.size() > k_shown_chars) {
-    std::size_t cut = k_shown_chars - 3;
-    // Never cut inside a UTF-8 sequence.
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0U) == 0x80U) --cut;
-    s = s.substr(0, cut) + "...";
-  }
-  return s;
+  return fuzzynav::support::json_preview(value, {.max_chars = 60, .cut_at = 57, .max_depth = 2});
 }
 
 /// Reads the document with JSON-pointer-located errors, all prefixed by the source name.
@@ -153,23 +102,7 @@ class Reader {
   std::string source_;
 };
 
-/// "line:column" of a byte offset (1-based; columns count characters).
-std::string line_column(std::string_view text, std::size_t offset) {
-  const std::size_t index = std::min(offset == 0 ? 0 : offset - 1, text.size());
-  std::size_t line = 1;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < index; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      start = i + 1;
-    }
-  }
-  std::size_t column = 1;
-  for (std::size_t i = start; i < index; ++i) {
-    if ((static_cast<unsigned char>(text[i]) & 0xC0U) != 0x80U) ++column;
-  }
-  return std::to_string(line) + ":" + std::to_string(column);
-}
+using fuzzynav::support::line_column;
 
 /// Parses, rejecting duplicate keys (nlohmann would keep the last one silently) with their
 /// JSON pointer.
@@ -215,12 +148,7 @@ Json parse(std::string_view text, const std::string& source) {
     }
     return true;
   };
-  // nlohmann's lexer takes a NUL byte for the end of the input and would
-  // silently ignore whatever follows it; JSON text never contains one.
-  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    throw Error(source + ":" + line_column(text, nul + 1) +
-                ": malformed JSON: a NUL byte (JSON text cannot contain one)");
-  }
+  if (const auto nul = fuzzynav::support::nul_byte_error(text)) throw Error(source + ":" + *nul);
   Json doc;
   try {
     doc = Json::parse(text.begin(), text.end(), callback);
@@ -485,19 +413,15 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
 }
 
 ScenarioSpec load_scenario(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string() + ": cannot open the scenario file");
-  // Read in chunks, never past the limit (a device such as /dev/zero never ends).
   std::string text;
-  std::vector<char> chunk(std::size_t{1} << 16U);
-  while (in) {
-    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > k_max_file_size) {
-      throw Error(path.string() + ": file larger than 64 MiB (the limit of a scenario file)");
+  try {
+    text = fuzzynav::support::read_file(path, "scenario file");
+  } catch (const fuzzynav::support::FileError& e) {
+    if (e.kind() == fuzzynav::support::FileError::Kind::cannot_open) {
+      throw Error(path.string() + ": cannot open the scenario file");
     }
+    throw Error(e.what());
   }
-  if (in.bad()) throw Error(path.string() + ": read error");
   ScenarioSpec s = scenario_from_json(text, path.parent_path(), path.string());
   if (s.name.empty()) s.name = path.stem().string();
   return s;

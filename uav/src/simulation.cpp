@@ -64,7 +64,7 @@ void validate_obstacle(const ObstacleSpec& o, const std::string& where) {
   }
   if (const auto* poly = std::get_if<PolygonShape>(&o.shape)) {
     if (poly->vertices.size() > k_max_vertices) {
-      bad(where + "/shape/vertices", "at most 1000 vertices, got",
+      bad(where + "/shape/vertices", "at most 1000 vertices",
           static_cast<double>(poly->vertices.size()));
     }
     for (std::size_t v = 0; v < poly->vertices.size(); ++v) {
@@ -173,7 +173,7 @@ void ScenarioSpec::validate() const {
   uav::validate(sensor, "/sensor");
   avoider.validate("/avoider");
   if (obstacles.size() > k_max_obstacles) {
-    bad("/obstacles", "at most 1000 obstacles, got", static_cast<double>(obstacles.size()));
+    bad("/obstacles", "at most 1000 obstacles", static_cast<double>(obstacles.size()));
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const std::string where = "/obstacles/" + std::to_string(i);
@@ -182,7 +182,14 @@ void ScenarioSpec::validate() const {
   positive("/duration", duration);
   if (!(std::isfinite(step) && step > 0.0 && step <= 1.0)) bad("/step", "must be in (0, 1]", step);
   const double steps = duration / step;
-  if (steps > k_max_steps) bad("/duration", "gives more than 1e6 steps of the step", duration);
+  if (steps > k_max_steps) {
+    // The one out of the ordinary is at fault: a duration that the default step would
+    // sample in at most 1e6 steps leaves the step (such as 1e-300).
+    if (duration / ScenarioSpec{}.step <= k_max_steps) {
+      bad("/step", "gives more than 1e6 steps over the duration", step);
+    }
+    bad("/duration", "gives more than 1e6 steps of the step", duration);
+  }
   if (steps * (1.0 + static_cast<double>(obstacles.size())) > k_max_logged) {
     bad("/duration",
         "steps x (1 + obstacles) must be at most 2e7 (the log's size); shorten the run or "

@@ -1,0 +1,21 @@
+#pragma once
+
+// Text helpers shared by the readers and the SVG/HTML writers. Internal.
+
+#include <string>
+#include <string_view>
+
+namespace fuzzynav::support {
+
+/// The UTF-8 encoding of U+FEFF, which some editors put at the start of a text file.
+inline constexpr std::string_view k_utf8_bom = "\xEF\xBB\xBF";
+
+/// `text` without a leading UTF-8 byte-order mark (unchanged when it has none).
+std::string_view strip_utf8_bom(std::string_view text) noexcept;
+
+/// `text` escaped for XML/HTML content and attribute values: & < > " ' become
+/// &amp; &lt; &gt; &quot; &#39; (the last one valid in XML and in every HTML version).
+/// Bytes are copied as they are otherwise: the caller passes valid UTF-8.
+std::string xml_escape(std::string_view text);
+
+}  // namespace fuzzynav::support

@@ -1,0 +1,37 @@
+#include <support/text.hpp>
+
+namespace fuzzynav::support {
+
+std::string_view strip_utf8_bom(std::string_view text) noexcept {
+  if (text.starts_with(k_utf8_bom)) text.remove_prefix(k_utf8_bom.size());
+  return text;
+}
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 8);
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace fuzzynav::support

@@ -1,0 +1,28 @@
+#include <support/text.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using fuzzynav::support::strip_utf8_bom;
+using fuzzynav::support::xml_escape;
+
+TEST(SupportText, StripsOneLeadingByteOrderMark) {
+  EXPECT_EQ(strip_utf8_bom("\xEF\xBB\xBF"
+                           "Engine: x"),
+            "Engine: x");
+  EXPECT_EQ(strip_utf8_bom("Engine: x"), "Engine: x");
+  EXPECT_EQ(strip_utf8_bom(""), "");
+  EXPECT_EQ(strip_utf8_bom("\xEF\xBB"), "\xEF\xBB");  // a part of one is kept
+  EXPECT_EQ(strip_utf8_bom("\xEF\xBB\xBF\xEF\xBB\xBFx"), "\xEF\xBB\xBFx");
+  EXPECT_EQ(strip_utf8_bom("a\xEF\xBB\xBF"), "a\xEF\xBB\xBF");
+}
+
+TEST(SupportText, XmlEscapeCoversTheFiveSpecialCharacters) {
+  EXPECT_EQ(xml_escape(R"(a<b>&"c"'d')"), "a&lt;b&gt;&amp;&quot;c&quot;&#39;d&#39;");
+  EXPECT_EQ(xml_escape("plain text, \xC3\xA9t\xC3\xA9"), "plain text, \xC3\xA9t\xC3\xA9");
+  EXPECT_EQ(xml_escape(""), "");
+  EXPECT_EQ(xml_escape("&amp;"), "&amp;amp;");  // never "already escaped"
+}
+
+}  // namespace
