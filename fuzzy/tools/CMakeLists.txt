@@ -1,8 +1,9 @@
-# The `fuzzy` command-line tool (check, eval, explain); links fuzzynav::fuzzy only.
+# The `fuzzy` command-line tool (check, eval, explain, convert, surface): fuzzynav::fuzzy and
+# the internal support library (its file writer and XML escaping).
 add_executable(fuzzy_cli fuzzy_cli.cpp)
 set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
 fuzzynav_target_options(fuzzy_cli)
-target_link_libraries(fuzzy_cli PRIVATE fuzzynav::fuzzy)
+target_link_libraries(fuzzy_cli PRIVATE fuzzynav::fuzzy fuzzynav_support)
 target_compile_definitions(fuzzy_cli PRIVATE FUZZYNAV_VERSION="${PROJECT_VERSION}")
 if(FUZZYNAV_INSTALL)
   install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT fuzzynav_runtime)

@@ -7,7 +7,6 @@
 // argument; the message and the usage go to stderr).
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -18,7 +17,6 @@
 #include <iostream>
 #include <limits>
 #include <optional>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -29,6 +27,8 @@
 #include <Eigen/Core>
 
 #include <fuzzy/fuzzy.hpp>
+#include <support/file.hpp>
+#include <support/text.hpp>
 
 #ifndef FUZZYNAV_VERSION
 #define FUZZYNAV_VERSION "unknown"
@@ -71,8 +71,11 @@ constexpr std::string_view k_convert_usage =
     "\n"
     "Reads the rulebase IN and writes it to OUT. Formats: json (fuzzynav), fll\n"
     "(fuzzylite), fis (MATLAB), fcl (IEC 61131-7), taken from the extensions unless\n"
-    "--from/--to name them. IN is validated first; OUT is written through a temporary\n"
-    "file renamed over it, so an error leaves nothing half-written. What a format\n"
+    "--from/--to name them. IN is validated first. OUT, a regular file or a new path, is\n"
+    "written to a temporary file in its directory (fsync) renamed over it: an error leaves\n"
+    "the old OUT as it was and no partial file. A symbolic link is followed (its target\n"
+    "replaced, the link kept); a device or FIFO is written straight to, and - is stdout\n"
+    "(give --to): a failed write there (a full disk) is an error, exit 1. What a format\n"
     "cannot express is an error naming it (docs/interop.md).\n"
     "\n"
     "A foreign file imports with fuzzylite's conventions (its resolution, its firing\n"
@@ -106,8 +109,10 @@ constexpr std::string_view k_eval_usage =
     "\n"
     "With --csv: reads CSV from stdin whose header names the inputs (any order) and\n"
     "writes CSV to stdout: the inputs in the rulebase's order, then the outputs, 17\n"
-    "significant digits. All rows are checked before anything is printed; a bad row is\n"
-    "reported as stdin:LINE: ...\n"
+    "significant digits. Rows are read, evaluated and written in blocks of 16384, so any\n"
+    "length of input runs in bounded memory. A bad row is reported as stdin:LINE: ... and\n"
+    "ends the run with status 1; the blocks before its block have been written by then\n"
+    "(nothing is, when it is among the first 16384 rows).\n"
     "An output with lock-previous (fuzzylite's) keeps its value from the row before when\n"
     "no rule fires for it: such rulebases are evaluated row after row, on one thread.\n"
     "\n"
@@ -137,8 +142,10 @@ constexpr std::string_view k_surface_usage =
     "output declares no default).\n"
     "With --svg PATH: writes a self-contained SVG control surface: a heat map (viridis\n"
     "colours, nan cells grey and hatched), axes with the input names and ranges, and a\n"
-    "colour bar with the minimum and maximum. PATH is written through a temporary file\n"
-    "in the same directory, then renamed: a failure leaves no partial file.\n"
+    "colour bar with the minimum and maximum. PATH is written as convert writes OUT: a\n"
+    "regular file through a temporary file renamed over it (a failure leaves the old file\n"
+    "and no partial one), a symbolic link's target likewise, a device or FIFO straight;\n"
+    "--svg - writes the SVG to stdout.\n"
     "\n"
     "options:\n"
     "  --x INPUT        the input along the horizontal axis\n"
@@ -168,13 +175,26 @@ class InputError : public std::runtime_error {
 
 // ---------------------------------------------------------------- formatting
 
-/// 17 significant digits (round-trips a double); nan/inf/-inf spelled as accepted back.
+/// Appends `v` with 17 significant digits (round-trips a double; printf's %.17g, which
+/// to_chars with a precision reproduces); nan/inf/-inf spelled as accepted back.
+void append_full(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";
+  } else if (std::isinf(v)) {
+    out += v > 0 ? "inf" : "-inf";
+  } else {
+    std::array<char, 32> buf{};
+    const auto result =
+        std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
+    out.append(buf.data(), result.ptr);
+  }
+}
+
+/// `append_full` as a string.
 std::string format_full(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  std::string out;
+  append_full(out, v);
+  return out;
 }
 
 /// 6 significant digits, for tables a person reads.
@@ -569,7 +589,42 @@ int run_check(const std::vector<std::string>& args) {
   return k_exit_ok;
 }
 
-/// Reads the CSV on `in`, checks every row, then evaluates them all and prints the result.
+/// Rows read, evaluated and written at a time by `eval --csv`: memory stays bounded
+/// whatever the input's length, and each block is still one batch for the engine.
+constexpr std::size_t k_csv_block_rows = std::size_t{1} << 14U;
+
+/// One CSV data line parsed into `row` (input order, through `column`); nothing allocated.
+/// @throws InputError "stdin:LINE: ..." on a wrong field count or a field that is no number.
+void parse_csv_row(std::string_view line, std::size_t line_no,
+                   const std::vector<std::string>& header, const std::vector<std::size_t>& column,
+                   double* row) {
+  const auto where = [&] { return "stdin:" + std::to_string(line_no) + ": "; };
+  const std::size_t fields =
+      static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  if (fields != header.size()) {
+    throw InputError(where() + "expected " + std::to_string(header.size()) + " fields, got " +
+                     std::to_string(fields));
+  }
+  std::size_t start = 0;
+  for (std::size_t c = 0; c < fields; ++c) {
+    const std::size_t comma = line.find(',', start);
+    std::string_view field = trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') {
+      field = field.substr(1, field.size() - 2);
+    }
+    const std::optional<double> v = parse_number(field);
+    if (!v) {
+      throw InputError(where() + "column '" + header[c] + "': not a number: '" +
+                       std::string(field) + "'");
+    }
+    row[column[c]] = *v;
+    start = comma + 1;
+  }
+}
+
+/// Reads the CSV on `in` and writes the inputs and outputs of every row, block after block
+/// of `k_csv_block_rows` rows: read and checked, evaluated as one batch, written.
 int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
   const std::size_t n_in = engine.input_count();
   const std::size_t n_out = engine.output_count();
@@ -579,8 +634,11 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++line_no;
-    if (!trim(line).empty()) {
-      header = split_csv(line);
+    // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first name.
+    const std::string_view text =
+        line_no == 1 ? fuzzynav::support::strip_utf8_bom(line) : std::string_view(line);
+    if (!trim(text).empty()) {
+      header = split_csv(text);
       break;
     }
   }
@@ -608,70 +666,57 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
     throw InputError(where_header + e.what());
   }
 
-  std::vector<double> values;  // row-major, input order
-  std::size_t rows = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (trim(line).empty()) continue;
-    const std::string where = "stdin:" + std::to_string(line_no) + ": ";
-    const std::vector<std::string> fields = split_csv(line);
-    if (fields.size() != header.size()) {
-      throw InputError(where + "expected " + std::to_string(header.size()) + " fields, got " +
-                       std::to_string(fields.size()));
-    }
-    values.resize(values.size() + n_in);
-    double* row = values.data() + rows * n_in;
-    for (std::size_t c = 0; c < fields.size(); ++c) {
-      const std::optional<double> v = parse_number(fields[c]);
-      if (!v) {
-        throw InputError(where + "column '" + header[c] + "': not a number: '" + fields[c] + "'");
-      }
-      row[column[c]] = *v;
-    }
-    ++rows;
-  }
-
-  const auto n_rows = static_cast<Eigen::Index>(rows);
-  Eigen::MatrixXd inputs(n_rows, static_cast<Eigen::Index>(n_in));
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t i = 0; i < n_in; ++i) {
-      inputs(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)) = values[r * n_in + i];
-    }
-  }
-  Eigen::MatrixXd outputs(n_rows, static_cast<Eigen::Index>(n_out));
   const auto& spec_outputs = engine.spec().outputs;
   const bool stateful = std::any_of(spec_outputs.begin(), spec_outputs.end(),
                                     [](const fuzzy::OutputVariable& v) { return v.lock_previous; });
-  if (stateful) {
-    // fuzzylite's lock-previous: rows in order, each one's outputs the next one's previous.
-    std::vector<double> sample(n_in), state(n_out, std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t r = 0; r < rows; ++r) {
-      std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(r * n_in), n_in, sample.begin());
-      engine.evaluate(sample, state, state);
-      for (std::size_t o = 0; o < n_out; ++o) {
-        outputs(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(o)) = state[o];
-      }
-    }
-  } else if (rows > 0) {
-    engine.evaluate_batch(inputs, outputs, threads);
-  }
+  // fuzzylite's lock-previous: rows in order, each one's outputs the next one's previous.
+  std::vector<double> sample(n_in), state(n_out, std::numeric_limits<double>::quiet_NaN());
+  Eigen::MatrixXd inputs(static_cast<Eigen::Index>(k_csv_block_rows),
+                         static_cast<Eigen::Index>(n_in));
+  Eigen::MatrixXd outputs(static_cast<Eigen::Index>(k_csv_block_rows),
+                          static_cast<Eigen::Index>(n_out));
 
-  std::string out;
   std::vector<std::string> names = input_names(engine);
-  for (const fuzzy::OutputVariable& v : engine.spec().outputs) names.push_back(v.name);
-  out += join(names, ",") + "\n";
-  for (Eigen::Index r = 0; r < n_rows; ++r) {
-    for (Eigen::Index i = 0; i < inputs.cols(); ++i) {
-      if (i > 0) out += ',';
-      out += format_full(inputs(r, i));
+  for (const fuzzy::OutputVariable& v : spec_outputs) names.push_back(v.name);
+  std::string out = join(names, ",") + "\n";  // printed with the first block
+  bool input_done = false;
+  while (!input_done) {
+    std::size_t rows = 0;
+    while (rows < k_csv_block_rows && std::getline(in, line)) {
+      ++line_no;
+      if (trim(line).empty()) continue;
+      parse_csv_row(line, line_no, header, column, sample.data());
+      for (std::size_t i = 0; i < n_in; ++i) {
+        inputs(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(i)) = sample[i];
+      }
+      ++rows;
     }
-    for (Eigen::Index o = 0; o < outputs.cols(); ++o) {
-      if (n_in > 0 || o > 0) out += ',';
-      out += format_full(outputs(r, o));
+    input_done = rows < k_csv_block_rows;
+    const auto n_rows = static_cast<Eigen::Index>(rows);
+    if (stateful) {
+      for (Eigen::Index r = 0; r < n_rows; ++r) {
+        for (std::size_t i = 0; i < n_in; ++i) sample[i] = inputs(r, static_cast<Eigen::Index>(i));
+        engine.evaluate(sample, state, state);
+        for (std::size_t o = 0; o < n_out; ++o) outputs(r, static_cast<Eigen::Index>(o)) = state[o];
+      }
+    } else if (rows > 0) {
+      engine.evaluate_batch(inputs.topRows(n_rows), outputs.topRows(n_rows), threads);
     }
-    out += '\n';
+    for (Eigen::Index r = 0; r < n_rows; ++r) {
+      for (Eigen::Index i = 0; i < inputs.cols(); ++i) {
+        if (i > 0) out += ',';
+        append_full(out, inputs(r, i));
+      }
+      for (Eigen::Index o = 0; o < outputs.cols(); ++o) {
+        if (n_in > 0 || o > 0) out += ',';
+        append_full(out, outputs(r, o));
+      }
+      out += '\n';
+    }
+    write_stdout(out);
+    out.clear();
   }
-  write_stdout(out);
+  if (in.bad()) throw InputError("stdin: cannot read");
   return k_exit_ok;
 }
 
@@ -869,32 +914,7 @@ std::vector<double> grid_axis(double lo, double hi, std::size_t steps) {
   return axis;
 }
 
-/// Text escaped for XML content and attribute values.
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using fuzzynav::support::xml_escape;
 
 /// Viridis (matplotlib's perceptually uniform map) sampled at 9 evenly spaced points;
 /// `viridis` interpolates linearly between them.
@@ -1061,39 +1081,6 @@ std::string render_svg(const Surface& s) {
   return o;
 }
 
-/// Writes `text` to `path` atomically: a temporary file in the same directory, then a
-/// rename over `path`. On failure the temporary file is removed and nothing is left.
-void write_file_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.parent_path();
-  std::random_device seed;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, ".tmp%08x", static_cast<unsigned>(seed()));
-  const fs::path temp = dir / ("." + target.filename().string() + suffix);
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw InputError(path + ": cannot write: " + why);
-  };
-  std::error_code ec;
-  if (target.filename().empty() || fs::is_directory(target, ec)) fail("is a directory");
-  std::FILE* file = std::fopen(temp.c_str(), "wx");
-  if (file == nullptr) {
-    const int err = errno;
-    throw InputError(path + ": cannot write: " + std::strerror(err));
-  }
-  errno = 0;
-  const std::size_t written = std::fwrite(text.data(), 1, text.size(), file);
-  const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
-  const bool closed = std::fclose(file) == 0;
-  if (!closed || !flushed || written != text.size()) {
-    fail(errno != 0 ? std::strerror(errno) : "write failed");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) fail(ec.message());
-}
-
 int run_surface(const std::vector<std::string>& args) {
   const SurfaceArguments a = parse_surface_arguments(args);
   if (a.help) {
@@ -1189,9 +1176,11 @@ int run_surface(const std::vector<std::string>& args) {
   s.y_max = yv.max;
   s.steps = steps;
   s.values = outputs.col(static_cast<Eigen::Index>(*output));
-  write_file_atomically(*a.svg, render_svg(s));
-  write_stdout(*a.svg + ": " + std::to_string(steps) + " x " + std::to_string(steps) +
-               " surface of " + ov.name + "\n");
+  fuzzynav::support::write_file(*a.svg, render_svg(s));
+  if (!fuzzynav::support::is_stdout(*a.svg)) {
+    write_stdout(*a.svg + ": " + std::to_string(steps) + " x " + std::to_string(steps) +
+                 " surface of " + ov.name + "\n");
+  }
   return k_exit_ok;
 }
 

@@ -466,3 +466,17 @@ fuzzynav_cli_test(convert_fis_refuses ARGS convert "${data}/linear.json" "${out}
 # lock-previous: rows in order carry the previous outputs (nan, then 7 at x = 10, kept at 3).
 fuzzynav_cli_test(eval_csv_lock_previous ARGS eval "${data}/locked.fll" --csv
                   STDIN "${data}/locked.csv" STDOUT_FILE "${data}/locked.expected")
+
+# ---------------------------------------------------------------- writing and reading files
+# Output targets by kind (issue #12 item 4): a device (a private node or a link to /dev/full:
+# ENOSPC is exit 1, nothing replaced), a FIFO, symbolic links (followed, kept), "-" for
+# stdout, a regular file; a directory read as a rulebase; a UTF-8 byte-order mark in every
+# format (item 7); eval --csv streaming 2e6 rows in bounded memory (item 6).
+if(Python3_Interpreter_FOUND)
+  foreach(case IN ITEMS device_full device_null fifo symlink regular read_directory bom stream)
+    add_test(NAME cli.io_${case}
+             COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_writes.py"
+                     "$<TARGET_FILE:fuzzy_cli>" "${rules}" ${case})
+    set_tests_properties(cli.io_${case} PROPERTIES LABELS cli)
+  endforeach()
+endif()
