@@ -1,5 +1,5 @@
-"""Tests of the uav-sim CLI: outputs of a good run, located errors and nothing written on bad
-input, usage errors, --check. Run by ctest: check_uav_sim.py UAV_SIM SCENARIO_DIR."""
+"""Tests of the uav-sim CLI: outputs of a good run, located errors, a bad file among good ones,
+run folders replaced whole or not at all, usage errors, --check. Run by ctest: check_uav_sim.py UAV_SIM SCENARIO_DIR."""
 
 import csv
 import json
@@ -77,13 +77,61 @@ with tempfile.TemporaryDirectory() as tmp:
     check("fig9a/figure.svg" in page and "moving_crossing/figure.svg" in page,
           "index.html lacks a figure")
 
-    # A bad file among good ones: a located message, exit 1, nothing written.
+    # A bad file among good ones (issue #13): reported with its name, the others still run
+    # and are written, exit 1 at the end; 1 wins over a failed --check.
     bad = variant(tmp, "fig9b", lambda d: d["obstacles"][0]["shape"].update(vertices=[[0, 0]]))
-    out2 = os.path.join(tmp, "out2")
-    rc, stdout, stderr = run(scenario("fig9a"), bad, "--out", out2)
-    check(rc == 1, f"bad file: exit {rc}")
+    out_mixed = os.path.join(tmp, "out_mixed")
+    rc, stdout, stderr = run(bad, scenario("fig9a"), os.path.join(tmp, "nope.json"),
+                             scenario("moving_crossing"), "--out", out_mixed)
+    check(rc == 1, f"bad file among good ones: exit {rc}")
     check(f"{bad}: /obstacles/0/shape/vertices:" in stderr, f"bad file: stderr {stderr!r}")
-    check(not os.path.exists(out2), "bad file: the output directory was created")
+    check("nope.json: cannot open the scenario file" in stderr, f"missing file: {stderr!r}")
+    for name in ("fig9a", "moving_crossing"):
+        check(os.path.isfile(os.path.join(out_mixed, name, "metrics.json")),
+              f"bad file among good ones: {name} not written")
+        check(any(line.startswith(name + " ") for line in stdout.splitlines()),
+              f"bad file among good ones: no table row for {name}")
+    index = os.path.join(out_mixed, "index.html")
+    page = open(index).read() if os.path.exists(index) else ""
+    check("fig9a/figure.svg" in page and "fig9b" not in page, "index.html of the good runs")
+    blind_bad = variant(tmp, "fig9a", lambda d: d["sensor"].update(range=1.0))
+    rc, _, _ = run(blind_bad, bad, "--out", os.path.join(tmp, "out_both"), "--check", "--quiet")
+    check(rc == 1, f"a bad file and a failed --check: exit {rc}, expected 1")
+    # Only bad files: nothing written.
+    out2 = os.path.join(tmp, "out2")
+    rc, _, stderr = run(bad, "--out", out2)
+    check(rc == 1 and not os.path.exists(out2), f"only a bad file: exit {rc}, wrote {out2}")
+
+    # A directory, 1001 obstacles, a step of 1e-300, a byte-order mark (issue #12 item 7).
+    rc, _, stderr = run(tmp, "--out", out2)
+    check(rc == 1 and f"{tmp}: cannot read: is a directory" in stderr, f"directory: {stderr!r}")
+    many = variant(tmp, "fig9b", lambda d: d.update(
+        name="many", obstacles=[{"shape": {"radius": 1}, "position": [5000, 5000 + 3 * i]}
+                                for i in range(1001)]))
+    rc, _, stderr = run(many, "--out", out2)
+    check(rc == 1 and f"{many}: /obstacles: at most 1000 obstacles, got 1001\n" in stderr,
+          f"1001 obstacles: {stderr!r}")
+    vertices = [[10 * math.cos(2 * math.pi * k / 1001), 10 * math.sin(2 * math.pi * k / 1001)]
+                for k in range(1001)]
+    many_vertices = variant(tmp, "fig9b", lambda d: d.update(name="many_vertices") or
+                            d["obstacles"][0]["shape"].update(vertices=vertices))
+    rc, _, stderr = run(many_vertices, "--out", out2)
+    check(rc == 1 and "/obstacles/0/shape/vertices: at most 1000 vertices, got 1001\n" in stderr,
+          f"1001 vertices: {stderr!r}")
+    tiny_step = variant(tmp, "fig9a", lambda d: d.update(name="tiny_step", step=1e-300))
+    rc, _, stderr = run(tiny_step, "--out", out2)
+    check(rc == 1 and f"{tiny_step}: /step: gives more than 1e6 steps over the duration, got "
+          "1e-300" in stderr, f"step 1e-300: {stderr!r}")
+    with open(scenario("fig9a"), "rb") as f:
+        text = f.read()
+    bom_file = os.path.join(tmp, "bom.json")
+    doc = json.loads(text)
+    doc["rulebase"] = os.path.abspath(os.path.join(SCENARIOS, doc["rulebase"]))
+    with open(bom_file, "wb") as f:
+        f.write(b"\xef\xbb\xbf" + json.dumps(doc).encode())
+    rc, _, stderr = run(bom_file, "--out", os.path.join(tmp, "out_bom"), "--quiet")
+    check(rc == 0, f"a scenario with a byte-order mark: exit {rc}, {stderr!r}")
+    check(not os.path.exists(out2), "bad files: the output directory was created")
 
     malformed = os.path.join(tmp, "malformed.json")
     with open(malformed, "w") as f:
@@ -115,6 +163,64 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0 and os.path.exists(keep), "rerun into an existing directory")
     check(not [f for f in os.listdir(os.path.join(out, "fig9a")) if f.startswith(".")],
           "temporary files left behind")
+
+    # A run folder that cannot be replaced (issue #12 item 5): made immutable (chattr +i, when
+    # the filesystem and the privileges allow it). Every old file stays, index.html included;
+    # before, fig9a was rewritten while the rest stayed old.
+    def snapshot():
+        return {os.path.relpath(os.path.join(d, f), out): os.stat(os.path.join(d, f)).st_ino
+                for d, _, files in os.walk(out) for f in files}
+
+    run_dir = os.path.join(out, "moving_crossing")
+    if subprocess.run(["chattr", "+i", run_dir], capture_output=True).returncode == 0:
+        try:
+            before = snapshot()
+            rc, stdout, stderr = run(scenario("fig9a"), scenario("moving_crossing"), "--out",
+                                     out, "--quiet")
+            check(rc == 1 and "moving_crossing: cannot write" in stderr,
+                  f"immutable run folder: exit {rc}, {stderr!r}")
+            check(snapshot() == before, "immutable run folder: the output changed")
+            check(not [f for f in os.listdir(out) if f.startswith(".")],
+                  "immutable run folder: temporary folders left behind")
+        finally:
+            subprocess.run(["chattr", "-i", run_dir])
+        # An immutable file inside: the folder is replaced as a whole, the old one cannot be
+        # removed; the new output stands complete, the old is named, exit 1.
+        metrics = os.path.join(run_dir, "metrics.json")
+        subprocess.run(["chattr", "+i", metrics], check=True)
+        try:
+            rc, _, stderr = run(scenario("fig9a"), scenario("moving_crossing"), "--out", out,
+                                "--quiet")
+            check(rc == 1 and "previous content could not be removed" in stderr,
+                  f"immutable file: exit {rc}, {stderr!r}")
+            left = [f for f in os.listdir(out) if f.startswith(".moving_crossing.tmp-")]
+            check(len(left) == 1, f"immutable file: left {os.listdir(out)}")
+            check(os.path.isfile(os.path.join(run_dir, "metrics.json")) and
+                  os.stat(os.path.join(run_dir, "metrics.json")).st_ino != before.get(
+                      os.path.join("moving_crossing", "metrics.json")),
+                  "immutable file: the new run folder is not in place")
+        finally:
+            for f in os.listdir(out):
+                if f.startswith(".moving_crossing.tmp-"):
+                    subprocess.run(["chattr", "-i", os.path.join(out, f, "metrics.json")])
+                    shutil.rmtree(os.path.join(out, f))
+            subprocess.run(["chattr", "-i", metrics])
+    else:
+        print("note: chattr +i not available here; the immutable-folder cases are skipped")
+    # A run folder that is a file (any user): the same guarantee.
+    blocked = os.path.join(tmp, "out_blocked")
+    rc, _, _ = run(scenario("fig9a"), "--out", blocked, "--quiet")
+    with open(os.path.join(blocked, "moving_crossing"), "w") as f:
+        f.write("not a folder")
+    before = {f: os.stat(os.path.join(blocked, "fig9a", f)).st_ino
+              for f in os.listdir(os.path.join(blocked, "fig9a"))}
+    rc, _, stderr = run(scenario("fig9a"), scenario("moving_crossing"), "--out", blocked, "--quiet")
+    check(rc == 1 and "moving_crossing: cannot write" in stderr, f"file as run folder: {stderr!r}")
+    check({f: os.stat(os.path.join(blocked, "fig9a", f)).st_ino
+           for f in os.listdir(os.path.join(blocked, "fig9a"))} == before,
+          "file as run folder: fig9a was rewritten")
+    check(sorted(os.listdir(blocked)) == ["fig9a", "index.html", "moving_crossing"],
+          f"file as run folder: {os.listdir(blocked)}")
 
     # --check fails on a collision: a sensor too short to see anything in time.
     blind = variant(tmp, "fig9a", lambda d: d["sensor"].update(range=1.0))

@@ -1,20 +1,19 @@
 // uav-sim: runs UAV scenarios and writes, per scenario, DIR/NAME/{trajectory.csv, metrics.json,
-// figure.svg}, plus DIR/index.html, and prints a metrics table. Every scenario is loaded and
-// checked before anything is written: a bad file leaves the output directory untouched.
+// figure.svg}, plus DIR/index.html, and prints a metrics table. A bad scenario file is reported
+// and skipped; the others run. Every run folder is written complete under a temporary name and
+// then put in place, index.html last: a failure while writing leaves DIR as it was.
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
-#include <random>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <fuzzy/error.hpp>
+#include <support/file.hpp>
 #include <uav/report.hpp>
 #include <uav/scenario.hpp>
 #include <uav/simulation.hpp>
@@ -43,8 +42,21 @@ const char* const k_usage_text =
     "  --quiet        no table on stdout\n"
     "  --help, --version\n"
     "\n"
-    "Exit status: 0 ok, 1 bad scenario or write failure (nothing written), 2 usage error,\n"
-    "3 a --check failed.\n";
+    "A bad scenario file (unreadable, invalid, a name used twice) is reported on stderr\n"
+    "with its file name and skipped; the other scenarios still run and are written.\n"
+    "\n"
+    "Writing: every run folder is first written complete under a temporary name in DIR\n"
+    "(.NAME.tmp-XXXXXXXX, files fsynced), then each is put in place of DIR/NAME as a\n"
+    "whole (an atomic exchange; other files in an old DIR/NAME go with it), index.html\n"
+    "last. A failure at any point before index.html is in place leaves DIR as it was\n"
+    "(folders already put in place are put back, temporary ones removed). Other files in\n"
+    "DIR are never touched. If an old DIR/NAME cannot be removed afterwards (say, an\n"
+    "immutable file in it), the new output stands, the old one is left in DIR under its\n"
+    "temporary name, and the status is 1.\n"
+    "\n"
+    "Exit status: 0 ok; 1 a bad scenario file (the others written) or a write failure\n"
+    "(DIR as it was, except as said above); 2 usage error (nothing run); 3 a --check\n"
+    "failed. When 1 and 3 both apply, the status is 1.\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -87,31 +99,6 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
-/// Writes `text` to `path` through a temporary file in the same directory and a rename.
-void write_file(const fs::path& path, const std::string& text) {
-  std::random_device seed;
-  const fs::path temp =
-      path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(seed()));
-  std::FILE* file = std::fopen(temp.c_str(), "wx");
-  if (file == nullptr) {
-    throw uav::Error(path.string() + ": cannot write: " + std::strerror(errno));
-  }
-  const std::size_t written = std::fwrite(text.data(), 1, text.size(), file);
-  const bool flushed = std::fflush(file) == 0 && std::ferror(file) == 0;
-  const bool closed = std::fclose(file) == 0;
-  std::error_code ec;
-  if (written != text.size() || !flushed || !closed) {
-    fs::remove(temp, ec);
-    throw uav::Error(path.string() + ": cannot write: write failed");
-  }
-  fs::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw uav::Error(path.string() + ": cannot write: " + ec.message());
-  }
-}
-
 std::string fixed(double v, int precision = 1) {
   if (!std::isfinite(v)) return "-";
   std::ostringstream os;
@@ -146,29 +133,94 @@ void print_table(const std::vector<uav::ScenarioSpec>& specs,
   }
 }
 
+/// A scenario that loaded: its spec, ready to run.
+struct Loaded {
+  uav::ScenarioSpec spec;
+  uav::Simulation sim;
+};
+
+/// Loads and checks one scenario file; errors name the file.
+Loaded load(const std::string& file, std::set<std::string>& names) {
+  uav::ScenarioSpec spec = uav::load_scenario(file);
+  if (spec.name.empty() || spec.name.find_first_of("/\\") != std::string::npos ||
+      spec.name == "." || spec.name == "..") {
+    throw uav::Error(file + ": /name: must be a plain file name, got \"" + spec.name + "\"");
+  }
+  if (names.contains(spec.name)) {
+    throw uav::Error(file + ": /name: \"" + spec.name + "\" is used by another scenario");
+  }
+  try {
+    uav::Simulation sim(spec);
+    names.insert(spec.name);
+    return {std::move(spec), std::move(sim)};
+  } catch (const fuzzy::Error& e) {
+    throw uav::Error(file + ": /rulebase: " + e.what());
+  } catch (const uav::Error& e) {  // the rulebase lacks the avoider's variables
+    throw uav::Error(file + ": /rulebase: " + e.what());
+  }
+}
+
+/// Writes every run folder under a temporary name, puts them in place, then index.html;
+/// on a failure puts back what was replaced (see the usage text). Returns false when an
+/// old run folder could not be removed afterwards (reported on stderr).
+bool write_outputs(const fs::path& out, const std::vector<uav::ScenarioSpec>& specs,
+                   const std::vector<std::string>& csvs, const std::vector<std::string>& metrics,
+                   const std::vector<std::string>& figures, const std::string& index) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw uav::Error(out.string() + ": cannot create the directory: " + ec.message());
+  std::vector<fuzzynav::support::StagedDirectory> staged;
+  staged.reserve(specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    staged.emplace_back(out / specs[i].name);
+    const fs::path dir = staged.back().path();
+    fuzzynav::support::write_file(dir / "trajectory.csv", csvs[i]);
+    fuzzynav::support::write_file(dir / "metrics.json", metrics[i]);
+    fuzzynav::support::write_file(dir / "figure.svg", figures[i]);
+  }
+  std::size_t committed = 0;
+  try {
+    for (; committed < staged.size(); ++committed) staged[committed].commit();
+    fuzzynav::support::write_file(out / "index.html", index);
+  } catch (const std::exception&) {
+    while (committed > 0) {
+      if (!staged[--committed].roll_back()) {
+        std::cerr << "uav-sim: error: " << staged[committed].target().string()
+                  << ": cannot put the previous run folder back (it is in '"
+                  << staged[committed].path().string() << "')\n";
+      }
+    }
+    throw;
+  }
+  bool clean = true;
+  for (fuzzynav::support::StagedDirectory& s : staged) {
+    try {
+      s.remove_previous();
+    } catch (const std::exception& e) {
+      std::cerr << "uav-sim: error: " << e.what() << "\n";
+      clean = false;
+    }
+  }
+  return clean;
+}
+
 int run(const Arguments& a) {
-  // 1. Load and check everything; nothing is written before this succeeds.
+  // 1. Load and check every file; a bad one is reported and skipped.
+  bool bad_file = false;
   std::vector<uav::ScenarioSpec> specs;
   std::vector<uav::Simulation> sims;
   std::set<std::string> names;
   for (const std::string& file : a.scenarios) {
-    uav::ScenarioSpec spec = uav::load_scenario(file);
-    if (spec.name.empty() || spec.name.find_first_of("/\\") != std::string::npos ||
-        spec.name == "." || spec.name == "..") {
-      throw uav::Error(file + ": /name: must be a plain file name, got \"" + spec.name + "\"");
-    }
-    if (!names.insert(spec.name).second) {
-      throw uav::Error(file + ": /name: \"" + spec.name + "\" is used by another scenario");
-    }
     try {
-      sims.emplace_back(spec);
-    } catch (const fuzzy::Error& e) {
-      throw uav::Error(file + ": /rulebase: " + e.what());
-    } catch (const uav::Error& e) {  // the rulebase lacks the avoider's variables
-      throw uav::Error(file + ": /rulebase: " + e.what());
+      Loaded loaded = load(file, names);
+      specs.push_back(std::move(loaded.spec));
+      sims.push_back(std::move(loaded.sim));
+    } catch (const std::exception& e) {
+      std::cerr << "uav-sim: error: " << e.what() << "\n";
+      bad_file = true;
     }
-    specs.push_back(std::move(spec));
   }
+  if (specs.empty()) return k_bad_input;  // nothing to run: nothing written
   // 2. Run and render in memory.
   std::vector<uav::Result> results;
   std::vector<std::string> figures, csvs, metrics;
@@ -180,20 +232,9 @@ int run(const Arguments& a) {
   }
   const std::string index = uav::index_html(specs, results, a.figures);
   // 3. Write.
-  const fs::path out(a.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw uav::Error(a.out + ": cannot create the directory: " + ec.message());
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    const fs::path dir = out / specs[i].name;
-    fs::create_directories(dir, ec);
-    if (ec) throw uav::Error(dir.string() + ": cannot create the directory: " + ec.message());
-    write_file(dir / "trajectory.csv", csvs[i]);
-    write_file(dir / "metrics.json", metrics[i]);
-    write_file(dir / "figure.svg", figures[i]);
-  }
-  write_file(out / "index.html", index);
+  const bool clean = write_outputs(fs::path(a.out), specs, csvs, metrics, figures, index);
   if (!a.quiet) print_table(specs, results);
+  if (bad_file || !clean) return k_bad_input;
   if (a.check) {
     for (std::size_t i = 0; i < specs.size(); ++i) {
       if (!passes(specs[i], results[i].metrics)) return k_check_failed;
