@@ -20,6 +20,7 @@
 #include <fuzzy/rule.hpp>
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
+#include <support/json_location.hpp>
 
 #include "resolved.hpp"
 #include "suggest.hpp"
@@ -59,20 +60,7 @@ std::string quote(std::string_view s) {
   return out + "'";
 }
 
-// One reference token of a JSON pointer (RFC 6901: '~' -> "~0", '/' -> "~1").
-std::string pointer_token(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+using fuzzynav::support::json_pointer::token;
 
 std::string index_pointer(const std::string& base, std::string_view field, std::size_t i) {
   return base + "/" + std::string(field) + "/" + std::to_string(i);
@@ -567,7 +555,7 @@ class Validator {
     std::unordered_map<std::string, std::size_t> seen_rows;
     for (std::size_t r = 0; r < table.row_terms.size(); ++r) {
       const std::string& row_term = table.row_terms[r];
-      const std::string where = pointer + "/cells/" + pointer_token(row_term);
+      const std::string where = pointer + "/cells/" + token(row_term);
       const std::size_t row = term_at(where, rows, true, row_term);
       if (!seen_rows.emplace(row_term, r).second) {
         fail(where, "duplicate row term " + quote(row_term));
