@@ -46,6 +46,26 @@ if(TARGET fuzzynav_uav)
   fuzzynav_install_module(fuzzynav_uav "${PROJECT_SOURCE_DIR}/uav/include")
 endif()
 
+# Shared builds: an installed library or tool finds the libraries it needs in the prefix's
+# library directory without LD_LIBRARY_PATH (libfuzzynav_uav.so needs libfuzzynav_fuzzy.so;
+# the RUNPATH of a consumer does not apply to its libraries' own dependencies).
+if(NOT APPLE AND NOT WIN32)
+  file(RELATIVE_PATH fuzzynav_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+  foreach(fuzzynav_target IN ITEMS fuzzynav_fuzzy fuzzynav_uav)
+    if(TARGET ${fuzzynav_target})
+      set_target_properties(${fuzzynav_target} PROPERTIES INSTALL_RPATH "$ORIGIN")
+    endif()
+  endforeach()
+  foreach(fuzzynav_target IN ITEMS fuzzy_cli uav_sim)
+    if(TARGET ${fuzzynav_target})
+      set_target_properties(${fuzzynav_target} PROPERTIES
+                            INSTALL_RPATH "$ORIGIN/${fuzzynav_bin_to_lib}")
+    endif()
+  endforeach()
+  unset(fuzzynav_target)
+  unset(fuzzynav_bin_to_lib)
+endif()
+
 install(EXPORT fuzzynavTargets
         NAMESPACE fuzzynav::
         FILE fuzzynavTargets.cmake

@@ -138,8 +138,12 @@ void write_atomically(const fs::path& path, const fs::path& target, std::string_
     ::unlink(temporary.c_str());
     fail_write(path, reason(error));
   };
-  if (existing != nullptr && ::fchmod(file.get(), existing->st_mode & 07777) != 0) {
-    give_up(errno);
+  if (existing != nullptr) {
+    // The old file's owner where allowed (root replacing a user's file), then its mode.
+    if (::fchown(file.get(), existing->st_uid, existing->st_gid) != 0 && errno != EPERM) {
+      give_up(errno);
+    }
+    if (::fchmod(file.get(), existing->st_mode & 07777) != 0) give_up(errno);
   }
   if (const int error = write_all(file.get(), text); error != 0) give_up(error);
   if (::fsync(file.get()) != 0) give_up(errno);

@@ -39,9 +39,10 @@ bool is_stdout(const std::filesystem::path& path) noexcept;
 
 /// Writes `text` to `path`, replacing what is there in the way its kind allows:
 /// - a regular file, or a path that does not exist yet: atomically, through a temporary
-///   file in the same directory (flushed with fsync, given the old file's permissions) and
-///   a rename over `path`, then an fsync of the directory. A reader sees the old content or
-///   the new one, never a part; on failure the old file is untouched and nothing is left.
+///   file in the same directory (flushed with fsync, given the old file's permissions and,
+///   where allowed, its owner) renamed over `path`, then an fsync of the directory. A
+///   reader sees the old content or the new one, never a part; on failure the old file is
+///   untouched and no temporary file is left.
 /// - a symbolic link: followed (a chain too); its final target is replaced as above, the
 ///   link itself is kept.
 /// - "-": the standard output (stdio's `stdout`, flushed).
