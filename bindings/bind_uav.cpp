@@ -539,10 +539,7 @@ Result
       .def_readwrite("safety_radius", &uav::ScenarioSpec::safety_radius, "ft")
       .def_readwrite("rulebase", &uav::ScenarioSpec::rulebase, "Path of the avoider's rulebase.")
       .def_property_readonly(
-          "model",
-          [](const uav::ScenarioSpec& s) {
-            return s.model == uav::VehicleModel::paper ? "paper" : "unicycle";
-          },
+          "model", [](const uav::ScenarioSpec& s) { return uav::to_string(s.model); },
           "\"paper\" or \"unicycle\".")
       .def_property_readonly(
           "sensor_range", [](const uav::ScenarioSpec& s) { return s.sensor.range; }, "ft")
@@ -554,10 +551,9 @@ Result
       .def_property_readonly("obstacle_count",
                              [](const uav::ScenarioSpec& s) { return s.obstacles.size(); })
       .def("__repr__", [](const uav::ScenarioSpec& s) {
-        return "<fuzzynav.uav.Scenario '" + s.name + "' (" +
-               (s.model == uav::VehicleModel::paper ? "paper" : "unicycle") + " model, " +
-               std::to_string(s.obstacles.size()) + " obstacles, " + format_number(s.duration) +
-               " s)>";
+        return "<fuzzynav.uav.Scenario '" + s.name + "' (" + std::string(uav::to_string(s.model)) +
+               " model, " + std::to_string(s.obstacles.size()) + " obstacles, " +
+               format_number(s.duration) + " s)>";
       });
 }
 

@@ -1006,7 +1006,7 @@ std::string metrics_json(const ScenarioSpec& spec, const Result& result) {
   const std::string name = spec.name.empty() ? result.name : spec.name;
   std::vector<std::pair<std::string, std::string>> kv = {
       {"name", json_string(name)},
-      {"model", json_string(spec.model == VehicleModel::paper ? "paper" : "unicycle")},
+      {"model", json_string(to_string(spec.model))},
       {"collision", m.collision ? "true" : "false"},
       {"min_clearance", json_number(m.min_clearance)},
       {"safety_radius", json_number(spec.safety_radius)},
@@ -1087,12 +1087,12 @@ std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector
     const std::string name = spec.name.empty() ? results[i].name : spec.name;
     const bool clearance_ok = m.min_clearance >= spec.safety_radius;
     const bool arrived = m.arrival_time.has_value();
-    if (!m.collision && clearance_ok && arrived && m.rejoined) ++passing;
+    if (passed(spec, m)) ++passing;
     auto cell = [&rows](bool ok, const std::string& text) {
       rows << "<td class=\"" << (ok ? "ok" : "fail") << "\">" << text << "</td>";
     };
     rows << "<tr><td><a href=\"#run-" << i << "\">" << escape(name) << "</a></td><td>"
-         << (spec.model == VehicleModel::paper ? "paper" : "unicycle") << "</td>";
+         << to_string(spec.model) << "</td>";
     cell(!m.collision, m.collision ? "yes" : "no");
     cell(clearance_ok,
          (std::isinf(m.min_clearance) && m.min_clearance > 0 ? std::string("none")

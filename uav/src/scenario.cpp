@@ -534,7 +534,7 @@ std::string scenario_to_json(const ScenarioSpec& s) {
   Json doc;
   doc["name"] = s.name;
   doc["description"] = s.description;
-  doc["vehicle"] = {{"model", s.model == VehicleModel::paper ? "paper" : "unicycle"},
+  doc["vehicle"] = {{"model", to_string(s.model)},
                     {"tau_v", s.autopilot.tau_v},
                     {"tau_theta", s.autopilot.tau_theta},
                     {"zeta", s.autopilot.zeta}};

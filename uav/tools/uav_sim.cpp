@@ -113,11 +113,6 @@ std::string fixed(double v, int precision = 1) {
 
 std::string optional(const std::optional<double>& v) { return v ? fixed(*v) : "-"; }
 
-bool passes(const uav::ScenarioSpec& spec, const uav::Metrics& m) {
-  return !m.collision && m.min_clearance >= spec.safety_radius && m.arrival_time.has_value() &&
-         m.rejoined;
-}
-
 void print_table(const std::vector<uav::ScenarioSpec>& specs,
                  const std::vector<uav::Result>& results) {
   std::printf("%-18s %-8s %-9s %9s %7s %8s %8s %6s %8s %8s %8s %6s %s\n", "scenario", "model",
@@ -126,13 +121,12 @@ void print_table(const std::vector<uav::ScenarioSpec>& specs,
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const uav::Metrics& m = results[i].metrics;
     std::printf("%-18s %-8s %-9s %9s %7s %8s %8s %6s %8s %8s %8s %6zu %s\n", specs[i].name.c_str(),
-                specs[i].model == uav::VehicleModel::paper ? "paper" : "unicycle",
-                m.collision ? "YES" : "no", fixed(m.min_clearance).c_str(),
-                fixed(specs[i].safety_radius).c_str(), fixed(m.cross_track_rms).c_str(),
-                fixed(m.cross_track_max).c_str(), fixed(m.path_length_ratio, 3).c_str(),
-                optional(m.time_to_rejoin).c_str(), optional(m.arrival_time).c_str(),
-                fixed(m.time_avoiding).c_str(), m.mode_switches,
-                passes(specs[i], m) ? "yes" : "NO");
+                uav::to_string(specs[i].model), m.collision ? "YES" : "no",
+                fixed(m.min_clearance).c_str(), fixed(specs[i].safety_radius).c_str(),
+                fixed(m.cross_track_rms).c_str(), fixed(m.cross_track_max).c_str(),
+                fixed(m.path_length_ratio, 3).c_str(), optional(m.time_to_rejoin).c_str(),
+                optional(m.arrival_time).c_str(), fixed(m.time_avoiding).c_str(), m.mode_switches,
+                uav::passed(specs[i], m) ? "yes" : "NO");
   }
 }
 
@@ -240,7 +234,7 @@ int run(const Arguments& a) {
   if (bad_file || !clean) return k_bad_input;
   if (a.check) {
     for (std::size_t i = 0; i < specs.size(); ++i) {
-      if (!passes(specs[i], results[i].metrics)) return k_check_failed;
+      if (!uav::passed(specs[i], results[i].metrics)) return k_check_failed;
     }
   }
   return k_ok;
