@@ -36,6 +36,13 @@ if(TARGET uav_sim AND Python3_Interpreter_FOUND)
                    "$<TARGET_FILE:uav_sim>" "${PROJECT_SOURCE_DIR}/uav/scenarios")
 endif()
 
+# uav-sim battery end to end (files, exit codes, a failure replayed to the same metrics).
+if(TARGET uav_sim AND Python3_Interpreter_FOUND)
+  add_test(NAME cli.uav_sim_battery
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_battery_cli.py"
+                   "$<TARGET_FILE:uav_sim>" "${PROJECT_SOURCE_DIR}/rules/uav_avoidance.json")
+endif()
+
 # uav/scenario.schema.json accepts the shipped scenarios and rejects what the loader rejects
 # (python3-jsonschema, installed by scripts/install-deps.sh).
 if(Python3_Interpreter_FOUND)

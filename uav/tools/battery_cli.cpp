@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include <fuzzy/error.hpp>
+#include <support/file.hpp>
 #include <uav/battery.hpp>
 #include <uav/scenario.hpp>
 
@@ -177,16 +177,7 @@ std::string percent(std::size_t n, std::size_t of) {
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + ".tmp";
-  {
-    std::ofstream f(temp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error(temp.string() + ": cannot write");
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot write: " + ec.message());
+  fuzzynav::support::write_file(path, text);
 }
 
 struct Group {
