@@ -256,6 +256,32 @@ TEST(PotentialField, SideIsTheSilhouetteEdgeNearerTheDesiredDirection) {
   EXPECT_EQ(a.side(0), -1);
 }
 
+TEST(PotentialField, SideSwitchesOnceTheMotionClearsTheOtherSide) {
+  // Obstacle 0 is first seen dead ahead, a little more to the left: pass on its right.
+  uav::PotentialFieldAvoider a;
+  const Circle ahead{{100.0, 5.0}, 30.0};
+  (void)a.decide(situation({0, 0}, 0.0, {see(0, ahead, {0, 0}, 0.0)}));
+  ASSERT_EQ(a.side(0), -1);
+  // The UAV has been pushed round the other way: flying along the course now passes left of
+  // the whole silhouette, which lies right of the nose. The side follows (the vortex no
+  // longer drags the UAV back across the obstacle's front).
+  const uav::Vec2 p(60.0, 60.0);
+  const Circle right_of_nose{{100.0, 5.0}, 30.0};
+  const uav::Detection det = see(0, right_of_nose, p, 0.0);
+  ASSERT_LT(det.left_alpha, 0.0);
+  ASSERT_LT(det.d - k_safety, a.params().influence_distance);
+  (void)a.decide(situation(p, 0.0, {det}));
+  EXPECT_EQ(a.side(0), 1);
+  // While the course still meets the silhouette, the side is kept.
+  uav::PotentialFieldAvoider b;
+  (void)b.decide(situation({0, 0}, 0.0, {see(0, ahead, {0, 0}, 0.0)}));
+  const uav::Detection still_ahead = see(0, ahead, {20.0, 10.0}, 0.0);
+  ASSERT_GT(still_ahead.left_alpha, 0.0);
+  ASSERT_LT(still_ahead.right_alpha, 0.0);
+  (void)b.decide(situation({20.0, 10.0}, 0.0, {still_ahead}));
+  EXPECT_EQ(b.side(0), -1);
+}
+
 TEST(PotentialField, CircleOffThePathPassesOnItsFarSide) {
   // Centre 5 ft left of the path: pass right (turn right); 5 ft right: pass left.
   for (const double y : {5.0, -5.0}) {
@@ -269,12 +295,18 @@ TEST(PotentialField, CircleOffThePathPassesOnItsFarSide) {
 }
 
 TEST(PotentialField, ApproachingObstacleRepelsEarlierAndHarder) {
-  // Margin 90 ft: beyond the 80 ft influence when static; an obstacle closing at 20 ft/s
-  // reaches 80 + 3 * 20 = 140 ft.
+  // The closing terms, with an influence of 80 ft and a repulsion that does not saturate the
+  // turn here (explicit: the defaults reach 140 ft and push harder). Margin 90 ft: beyond the
+  // 80 ft influence when static; an obstacle closing at 20 ft/s reaches 80 + 3 * 20 = 140 ft.
+  uav::PotentialFieldParams params;
+  params.influence_distance = 80.0;
+  params.repulsion_gain = 1.0e4;
+  params.closing_gain = 2.0;
+  params.closing_time = 3.0;
   const Circle still{{150.0, 10.0}, 50.0};
   Circle closing = still;
   closing.velocity = uav::Vec2(-20.0, 0.0);
-  uav::PotentialFieldAvoider a;
+  uav::PotentialFieldAvoider a(params);
   const std::vector<uav::Detection> d_still = {see(0, still, {0, 0}, 0.0)};
   const std::vector<uav::Detection> d_closing = {see(0, closing, {0, 0}, 0.0)};
   ASSERT_GT(d_still[0].d - k_safety, 80.0);
@@ -289,8 +321,8 @@ TEST(PotentialField, ApproachingObstacleRepelsEarlierAndHarder) {
   const Circle near_still{{90.0, 10.0}, 40.0};
   Circle near_closing = near_still;
   near_closing.velocity = uav::Vec2(-20.0, 0.0);
-  uav::PotentialFieldAvoider b;
-  uav::PotentialFieldAvoider c;
+  uav::PotentialFieldAvoider b(params);
+  uav::PotentialFieldAvoider c(params);
   const std::vector<uav::Detection> n_still = {see(0, near_still, {0, 0}, 0.0)};
   const std::vector<uav::Detection> n_closing = {see(0, near_closing, {0, 0}, 0.0)};
   const double turn_still = b.decide(situation({0, 0}, 0.0, n_still)).heading_change;

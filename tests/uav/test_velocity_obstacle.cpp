@@ -137,6 +137,9 @@ TEST(VelocityObstacle, ValidateNamesTheFieldAndValue) {
             std::string::npos);
   EXPECT_NE(bad([](auto& p) { p.speed_low = -1.0; }).find("/speed_low"), std::string::npos);
   EXPECT_NE(bad([](auto& p) { p.side_penalty = -1.0; }).find("/side_penalty"), std::string::npos);
+  EXPECT_EQ(bad([](auto& p) { p.turn_gain = 0.0; }),
+            "velocity-obstacle/turn_gain: must be finite and > 0, got 0");
+  EXPECT_NE(bad([](auto& p) { p.escape_time = k_nan; }).find("/escape_time"), std::string::npos);
   uav::VelocityObstacleParams p;
   p.horizon = -1.0;
   EXPECT_THROW(uav::VelocityObstacleAvoider{p}, uav::Error);
@@ -158,7 +161,8 @@ TEST(VelocityObstacle, StaticCircleDeadAheadGivesTheConesEdge) {
   const Circle c{{100.0, 0.0}, 30.0};
   const std::vector<uav::Detection> dets = {see(0, c, {0, 0}, 0.0)};
   uav::VelocityObstacleParams coarse;
-  coarse.margin = 5.0;  // r = 15 ft
+  coarse.margin = 5.0;     // r = 15 ft
+  coarse.turn_gain = 1.0;  // the command is the chosen velocity's heading itself
   uav::VelocityObstacleAvoider a(coarse);
   const auto r = a.decide(situation({0, 0}, 0.0, dets));
   ASSERT_TRUE(r.valid);
@@ -183,7 +187,9 @@ TEST(VelocityObstacle, StaticCircleDeadAheadGivesTheConesEdge) {
 TEST(VelocityObstacle, PreferredVelocityOutsideTheConesIsKept) {
   // On the path, an obstacle well to the left: straight on at the path speed.
   const std::vector<uav::Detection> left = {see(0, Circle{{100.0, 60.0}, 20.0}, {0, 0}, 0.0)};
-  uav::VelocityObstacleAvoider a;
+  uav::VelocityObstacleParams unit_gain;
+  unit_gain.turn_gain = 1.0;  // the command is the chosen velocity's heading itself
+  uav::VelocityObstacleAvoider a(unit_gain);
   const auto r = a.decide(situation({0, 0}, 0.0, left));
   ASSERT_TRUE(r.valid);
   EXPECT_EQ(r.heading_change, 0.0);
@@ -194,10 +200,15 @@ TEST(VelocityObstacle, PreferredVelocityOutsideTheConesIsKept) {
   // path, off the grid; it is kept exactly.
   const uav::Vec2 p(0.0, 20.0);
   const std::vector<uav::Detection> far = {see(0, Circle{{60.0, 120.0}, 20.0}, p, 0.0)};
-  const auto r2 = uav::VelocityObstacleAvoider{}.decide(situation(p, 0.0, far));
+  const auto r2 = uav::VelocityObstacleAvoider{unit_gain}.decide(situation(p, 0.0, far));
   ASSERT_TRUE(r2.valid);
   EXPECT_NEAR(r2.heading_change, std::atan2(-20.0, 100.0), 1e-12);
   EXPECT_EQ(r2.speed, k_speed);
+  // With the default turn gain the command is twice that change (within the window).
+  const auto r3 = uav::VelocityObstacleAvoider{}.decide(situation(p, 0.0, far));
+  ASSERT_TRUE(r3.valid);
+  EXPECT_NEAR(r3.heading_change, 2.0 * std::atan2(-20.0, 100.0), 1e-12);
+  EXPECT_EQ(r3.speed, k_speed);
 }
 
 TEST(VelocityObstacle, MovingObstacleShiftsTheCone) {
@@ -234,8 +245,9 @@ TEST(VelocityObstacle, BeyondTheHorizonIsAdmissible) {
 }
 
 TEST(VelocityObstacle, WithinTheInflatedRadiusAnyApproachCollides) {
-  // d = 12 ft < safety + margin = 15 ft, dead ahead: the half plane ahead is refused; the
-  // perpendicular (right, on the exact tie) is admissible.
+  // d = 12 ft < safety + margin = 20 ft, dead ahead: the half plane ahead is refused; nothing
+  // in the window recedes, and the perpendicular (right, on the exact tie), which at least
+  // does not approach, is the best of the inadmissible.
   const std::vector<uav::Detection> dets = {see(0, Circle{{42.0, 0.0}, 30.0}, {0, 0}, 0.0)};
   const auto r = uav::VelocityObstacleAvoider{}.decide(situation({0, 0}, 0.0, dets));
   ASSERT_TRUE(r.valid);
@@ -247,6 +259,41 @@ TEST(VelocityObstacle, WithinTheInflatedRadiusAnyApproachCollides) {
   const auto r2 = uav::VelocityObstacleAvoider{}.decide(s);
   ASSERT_TRUE(r2.valid);
   EXPECT_EQ(r2.heading_change, -1.0);
+}
+
+TEST(VelocityObstacle, WithinTheInflatedRadiusFormationFlightIsRefused) {
+  // A circle 15 ft to the left (d < r = 20 ft) moving with the UAV's own velocity: the
+  // preferred velocity (straight on) neither approaches nor recedes, and would keep the UAV
+  // inside the inflated radius for ever. It must recede at (r - d) / escape_time = 5 ft/s at
+  // least: a turn to the right, at the path speed.
+  Circle pursuer{{0.0, 40.0}, 25.0};
+  pursuer.velocity = uav::Vec2(k_speed, 0.0);
+  const std::vector<uav::Detection> dets = {see(0, pursuer, {0, 0}, 0.0)};
+  uav::VelocityObstacleParams unit_gain;
+  unit_gain.turn_gain = 1.0;
+  const auto r = uav::VelocityObstacleAvoider{unit_gain}.decide(situation({0, 0}, 0.0, dets));
+  ASSERT_TRUE(r.valid);
+  EXPECT_LT(r.heading_change, 0.0);
+  const uav::Vec2 w = velocity_of(r, 0.0) - pursuer.velocity;
+  EXPECT_LE(w.y(), -5.0 + 1e-9);
+  EXPECT_GT(w.y(), -5.0 - 2.0 * k_speed * k_degree);  // the nearest such, within a grid step
+  EXPECT_EQ(r.speed, k_speed);
+}
+
+TEST(VelocityObstacle, AWideConeIsPassedAtThePathSpeed) {
+  // A circle whose inflated cone spans +-60 degrees dead ahead. The plain Euclidean distance
+  // to the preferred velocity would take the edge at half the path speed (|s u - v*| is least
+  // at s = P cos 60); the cost measures the heading's part at the path speed, so the edge is
+  // flown at the path speed.
+  const Circle c{{100.0, 0.0}, 66.6};
+  const std::vector<uav::Detection> dets = {see(0, c, {0, 0}, 0.0)};
+  uav::VelocityObstacleParams unit_gain;
+  unit_gain.turn_gain = 1.0;
+  const auto r = uav::VelocityObstacleAvoider{unit_gain}.decide(situation({0, 0}, 0.0, dets));
+  ASSERT_TRUE(r.valid);
+  EXPECT_EQ(r.speed, k_speed);
+  EXPECT_NEAR(r.heading_change, -k_pi / 3.0, 2.0 * k_degree);
+  EXPECT_FALSE(hits({0, 0}, velocity_of(r, 0.0), c, k_safety, 1e9));
 }
 
 TEST(VelocityObstacle, NothingAdmissibleTakesTheLatestCollision) {

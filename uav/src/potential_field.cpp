@@ -50,6 +50,26 @@ signed char choose_side(const Detection& det, double desired) noexcept {
   return std::abs(left - beta) < std::abs(beta - right) ? 1 : -1;
 }
 
+/// The remembered side, unless the UAV's motion relative to the obstacle (own velocity minus
+/// the obstacle's) already passes clear of its whole silhouette on the other side: then that
+/// side. Without a usable silhouette or relative motion, the remembered side. (Kept until
+/// reset(), a side chosen at first sight made the vortex drag a UAV that the repulsion had
+/// pushed round the other way back across the obstacle's front: seen on the battery.)
+signed char keep_or_switch(const Detection& det, signed char side, const Vec2& own_velocity,
+                           double course) noexcept {
+  const double left = det.left_alpha;
+  const double right = det.right_alpha;
+  if (!(std::isfinite(left) && std::isfinite(right) && right < left)) return side;
+  const Vec2 relative = own_velocity - det.velocity;
+  if (!finite(relative) || !(relative.squaredNorm() > 0.0)) return side;
+  // Unwrapped about alpha, as the silhouette's bearings are.
+  const double gamma =
+      det.alpha + wrap_angle(std::atan2(relative.y(), relative.x()) - course - det.alpha);
+  if (side > 0 && gamma < right) return -1;
+  if (side < 0 && gamma > left) return 1;
+  return side;
+}
+
 }  // namespace
 
 void PotentialFieldParams::validate(std::string_view where) const {
@@ -121,10 +141,12 @@ AvoidanceDecision PotentialFieldAvoider::decide(const Situation& s) {
 
     signed char& side = side_[det.obstacle];
     if (side == 0) {
-      // Chosen once, when the obstacle first pushes, in its own frame.
+      // Chosen when the obstacle first pushes, in its own frame.
       Vec2 relative = desired - det.velocity;
       if (relative.squaredNorm() == 0.0) relative = toward;
       side = choose_side(det, std::atan2(relative.y(), relative.x()) - s.course);
+    } else {
+      side = keep_or_switch(det, side, s.velocity, s.course);
     }
     const Vec2 repulsion = -magnitude * los;
     // Passing on the left (side +1) turns left: the repulsion rotated clockwise.

@@ -98,6 +98,12 @@ void VelocityObstacleParams::validate(std::string_view where) const {
   if (!std::isfinite(side_penalty) || side_penalty < 0.0) {
     fail(where, "side_penalty", "must be finite and >= 0", side_penalty);
   }
+  if (!std::isfinite(turn_gain) || turn_gain <= 0.0) {
+    fail(where, "turn_gain", "must be finite and > 0", turn_gain);
+  }
+  if (!std::isfinite(escape_time) || escape_time <= 0.0) {
+    fail(where, "escape_time", "must be finite and > 0", escape_time);
+  }
 }
 
 VelocityObstacleAvoider::VelocityObstacleAvoider(const VelocityObstacleParams& params)
@@ -109,15 +115,20 @@ VelocityObstacleAvoider::VelocityObstacleAvoider(const VelocityObstacleParams& p
 
 double VelocityObstacleAvoider::collision_time(const Cone& cone, const Vec2& w, double horizon,
                                                bool exact) noexcept {
-  if (w.x() == 0.0 && w.y() == 0.0) return k_inf;
   if (cone.clearance <= 0.0) {
     // The half plane: approaching the nearest point at all collides "now"; the more directly,
     // the earlier (-cos of the angle to it), so that with nothing admissible the least
-    // approaching velocity has the latest time.
+    // approaching velocity has the latest time. Receding slower than recede_min (which keeps
+    // the UAV inside the inflated radius, e.g. flying in formation with a pursuer) is not
+    // admissible either: its score rises from 0 (not receding) toward the horizon.
     const double n = cone.nearest.norm();
-    const double approach = (n > 0.0 ? w.dot(cone.nearest) / n : w.dot(cone.axis)) / w.norm();
-    return approach > 0.0 ? -approach : k_inf;
+    const double speed = w.norm();
+    const double along = n > 0.0 ? w.dot(cone.nearest) / n : w.dot(cone.axis);
+    if (along > 0.0) return -along / speed;
+    if (-along >= cone.recede_min) return k_inf;
+    return horizon * (-along / cone.recede_min);
   }
+  if (w.x() == 0.0 && w.y() == 0.0) return k_inf;
   if (cone.span < 2.0 * k_pi) {
     const double ccw_of_right = cone.right_dir.x() * w.y() - cone.right_dir.y() * w.x();
     const double cw_of_left = w.x() * cone.left_dir.y() - w.y() * cone.left_dir.x();
@@ -183,6 +194,7 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
       // Within r of the boundary: every velocity toward it collides at once.
       right_edge = s.course + det.alpha - k_pi / 2.0;
       c.span = k_pi;
+      c.recede_min = -c.clearance / p.escape_time;
     } else {
       const double left_d = c.left.norm();
       const double right_d = c.right.norm();
@@ -265,7 +277,6 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
   // but makes the pruning bite early: the preferred heading, then the grid outward from it
   // (right before left), then the window's two ends.
   const double preferred_angle = std::atan2(preferred_course.y(), preferred_course.x());
-  const double preferred_norm = preferred_course.norm();
   const auto nearest_k = std::clamp(
       static_cast<long>(std::lround(preferred_heading / p.heading_resolution)), -half, half);
   const long grid_steps = 2 * (2 * half + 1);
@@ -286,10 +297,10 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
         h = static_cast<double>(k) * p.heading_resolution;
       }
       if (best.admissible) {
-        // No speed along h comes nearer the preferred velocity than this (the tolerance keeps
-        // exact ties, which the heading then decides).
+        // No speed along h comes nearer the preferred velocity than this (the cost's heading
+        // part; the tolerance keeps exact ties, which the heading then decides).
         const double off = std::abs(wrap_angle(h - preferred_angle));
-        const double bound = off < k_pi / 2.0 ? preferred_norm * std::sin(off) : preferred_norm;
+        const double bound = 2.0 * path_speed * std::sin(0.5 * off);
         if (bound > best.cost + 1e-9 * (1.0 + best.cost)) continue;
       }
       const double hc = std::cos(h);
@@ -309,9 +320,13 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
         cand.found = true;
         cand.heading = h;
         cand.speed = speed;
-        const double dx = speed * hc - preferred_course.x();
-        const double dy = speed * hs - preferred_course.y();
-        cand.cost = std::sqrt(dx * dx + dy * dy);
+        // The distance to the preferred velocity with the heading's part measured at the path
+        // speed: |s u(h) - v*|^2 = (s - P)^2 + (s / P) (2 P sin(dh / 2))^2 would reward slowing
+        // down whenever the admissible headings point away from v* (fleeing a pursuer at half
+        // speed); without the factor s / P a heading deviation costs the same at any speed.
+        const double chord = 2.0 * path_speed * std::sin(0.5 * wrap_angle(h - preferred_angle));
+        const double ds = speed - path_speed;
+        cand.cost = std::sqrt(ds * ds + chord * chord);
         // Penalties only add: a candidate already farther than an admissible best cannot win.
         if (best.found && best.admissible && cand.cost > best.cost) continue;
         double time = k_inf;
@@ -355,7 +370,7 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
     }
   }
   out.speed = best.speed;
-  out.heading_change = best.heading;
+  out.heading_change = std::max(-step, std::min(step, p.turn_gain * best.heading));
   out.valid = true;
   return out;
 }

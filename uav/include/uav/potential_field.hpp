@@ -21,17 +21,20 @@ struct PotentialFieldParams {
   /// dimensionless: the forces are compared with it.
   double attraction_gain = 1.0;
   /// Repulsion acts while the margin c = d - safety_radius is below this, ft (Khatib's d0,
-  /// measured from the safety radius around the obstacle's boundary).
-  double influence_distance = 80.0;
+  /// measured from the safety radius around the obstacle's boundary). The default reaches the
+  /// arbitration's engage distance (150 ft) less the battery's safety radius (10 ft): the field
+  /// pushes from the moment it is handed control.
+  double influence_distance = 140.0;
   /// Khatib's eta: |F_rep| = eta (1/c - 1/c0) / c^2, ft^3 (with the default influence the
-  /// repulsion equals the default attraction at a margin of about 20 ft).
-  double repulsion_gain = 1.0e4;
+  /// repulsion equals the default attraction at a margin of about 60 ft and is a tenth of it
+  /// at 100 ft).
+  double repulsion_gain = 4.0e5;
   /// Floor of the margin c in the repulsion (inside the safety radius it saturates), ft.
   double min_clearance = 1.0;
   /// Weight of the circulation term: the repulsion rotated by 90 degrees toward the side
   /// chosen for that obstacle, times vortex_gain * max(0, cos(alpha)) (it fades out once the
   /// obstacle is abeam). 0 = a plain potential field.
-  double vortex_gain = 2.5;
+  double vortex_gain = 5.0;
   /// An obstacle moving toward the UAV at closing speed s (its own velocity along the line of
   /// sight, ft/s) has its repulsion scaled by 1 + closing_gain * s / path_speed ...
   double closing_gain = 2.0;
@@ -50,9 +53,11 @@ struct PotentialFieldParams {
 /// the carrot on the path, Khatib's repulsion from each detection's nearest boundary point
 /// (from the sensor's d and alpha), and the circulation: the repulsion rotated by -90 degrees
 /// (pass on the obstacle's left, turn left) or +90 degrees (pass on its right). The side is
-/// chosen once per obstacle, from the silhouette: the side whose edge is nearer the desired
+/// chosen per obstacle, from the silhouette: the side whose edge is nearer the desired
 /// direction in the obstacle's frame (desired velocity minus the obstacle's velocity); an
-/// exact tie passes on the right. The heading change is wrap(angle(F) - course) clamped to
+/// exact tie passes on the right. It is kept until reset(), except that once the UAV's motion
+/// relative to the obstacle clears its whole silhouette on the other side, that side is taken
+/// (the circulation does not drag the UAV back across the obstacle's front). The heading change is wrap(angle(F) - course) clamped to
 /// +-heading_step_max (0 when F has no lateral component at all: a plain field's local
 /// minimum is reported as such, not resolved by the sign of a zero).
 class PotentialFieldAvoider final : public AvoidancePolicy {

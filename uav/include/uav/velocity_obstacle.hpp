@@ -13,7 +13,7 @@ namespace uav {
 /// Settings of the velocity-obstacle avoider (docs/uav-baselines.md, "Velocity obstacle").
 /// Class invariant (validate()): every field finite; carrot_distance > 0, margin >= 0,
 /// horizon > 0, heading_resolution in [1e-3, 0.5], speed_levels in [1, 64],
-/// 0 <= speed_low <= speed_high, side_penalty >= 0.
+/// 0 <= speed_low <= speed_high, side_penalty >= 0, turn_gain > 0, escape_time > 0.
 struct VelocityObstacleParams {
   /// The preferred velocity points at the carrot, this far ahead of the UAV's projection on
   /// the path along the path's tangent, at the path's speed, ft.
@@ -32,7 +32,18 @@ struct VelocityObstacleParams {
   /// Once a cone has made the UAV pass an obstacle on one side, a velocity heading for the
   /// other side of that obstacle counts as farther from the preferred velocity by
   /// side_penalty * path_speed (hysteresis against switching sides), fraction of path speed.
-  double side_penalty = 0.2;
+  /// The default (a full path speed) outweighs most of the cost of a 90 degree turn: the VO
+  /// crosses an obstacle's cone to its other side only when its side is really shut.
+  double side_penalty = 1.0;
+  /// The heading change commanded is turn_gain times the chosen velocity's angle from the
+  /// course, clamped to +-heading_step_max. The candidates are velocities "reached at once";
+  /// the heading autopilot turns at about the commanded change per second, so with a gain of 1
+  /// the course takes about 2 s to settle on the chosen heading (critically damped, 90 % in
+  /// 2 s) and the UAV flies inside the cone meanwhile; 2 settles in about 1 s (4 % overshoot).
+  double turn_gain = 2.0;
+  /// Within the inflated radius (d <= safety_radius + margin) a velocity is admissible only if
+  /// it recedes from the nearest point fast enough to be out again within this time, s.
+  double escape_time = 1.0;
   /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
   void validate(std::string_view where = "velocity-obstacle") const;
 };
@@ -47,9 +58,11 @@ struct VelocityObstacleParams {
 /// boundary (left point - nearest point - right point, inflated by r) within `horizon`.
 /// Candidates: headings course + k * heading_resolution within +-heading_step_max (and the
 /// window's ends and the preferred heading), times the speed levels. The decision is the
-/// admissible candidate nearest the preferred velocity (plus the side penalty); with none
-/// admissible, the one with the largest time to collision. Exact ties go to the rightmost
-/// heading, then the lower speed.
+/// admissible candidate nearest the preferred velocity (the distance with the heading's part
+/// measured at the path speed, plus the side penalty); with none admissible, the one with the
+/// largest time to collision. Exact ties go to the rightmost heading, then the lower speed.
+/// Within the inflated radius a velocity must also recede fast enough to leave it within
+/// escape_time. The heading change commanded is turn_gain times the chosen one.
 class VelocityObstacleAvoider final : public AvoidancePolicy {
  public:
   /// Throws uav::Error when `params` is invalid.
@@ -85,11 +98,14 @@ class VelocityObstacleAvoider final : public AvoidancePolicy {
     double radius = 0.0;        ///< r = safety_radius + margin, ft
     double reach_min = 0.0;     ///< no point of the inflated visible boundary is nearer, ft
     double reach_max = 0.0;     ///< no point of it is farther (a ray inside the cone meets it)
+    double recede_min = 0.0;    ///< half plane case: the least receding speed admitted, ft/s
   };
 
   // When a velocity w relative to the obstacle of `cone` reaches its inflated visible
   // boundary, s; +inf when it does not (outside the cone, or w = 0); in the half plane case
-  // (within r of the boundary) minus the cosine of the angle between w and the nearest point.
+  // (within r of the boundary) a score instead: minus the cosine of the angle between w and
+  // the nearest point when w approaches it, horizon * (receding speed / recede_min) when it
+  // recedes slower than recede_min, +inf when faster.
   // With `exact` false the value may be a bound, on the same side of `horizon` as the time.
   [[nodiscard]] static double collision_time(const Cone& cone, const Vec2& w, double horizon,
                                              bool exact) noexcept;
