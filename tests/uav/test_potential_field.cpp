@@ -198,6 +198,7 @@ TEST(PotentialField, VortexEscapesTheLocalMinimumInClosedLoop) {
   const Circle c{{400.0, 0.0}, 40.0};
   uav::PotentialFieldParams plain;
   plain.vortex_gain = 0.0;
+  plain.backward_slowdown = 1.0;  // a backward force can stop the UAV: the minimum is a stall
   uav::PotentialFieldAvoider no_vortex(plain);
   const Flight stuck = fly(no_vortex, c, 40.0);
   EXPECT_EQ(stuck.max_abs_y, 0.0);                    // no lateral motion at all

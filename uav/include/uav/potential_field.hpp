@@ -42,7 +42,10 @@ struct PotentialFieldParams {
   double closing_time = 3.0;
   /// A total force pointing back at angle phi from the course slows the UAV to
   /// path_speed * (1 - backward_slowdown * max(0, -cos phi)), never below the speed limit.
-  double backward_slowdown = 1.0;
+  /// With 1 a field pointing straight back stopped the UAV (seen on the battery: hovering at
+  /// 1-2 ft/s, facing away from the path, until a moving obstacle ran into it); 0.5 keeps at
+  /// least half the path speed.
+  double backward_slowdown = 0.5;
   /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
   void validate(std::string_view where = "apf") const;
 };
