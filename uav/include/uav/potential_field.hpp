@@ -60,9 +60,10 @@ struct PotentialFieldParams {
 /// direction in the obstacle's frame (desired velocity minus the obstacle's velocity); an
 /// exact tie passes on the right. It is kept until reset(), except that once the UAV's motion
 /// relative to the obstacle clears its whole silhouette on the other side, that side is taken
-/// (the circulation does not drag the UAV back across the obstacle's front). The heading change is wrap(angle(F) - course) clamped to
-/// +-heading_step_max (0 when F has no lateral component at all: a plain field's local
-/// minimum is reported as such, not resolved by the sign of a zero).
+/// (the circulation does not drag the UAV back across the obstacle's front). The heading
+/// change is wrap(angle(F) - course) clamped to +-heading_step_max (0 when F has no lateral
+/// component at all: a plain field's local minimum is reported as such, not resolved by the
+/// sign of a zero).
 class PotentialFieldAvoider final : public AvoidancePolicy {
  public:
   /// Throws uav::Error when `params` is invalid.
