@@ -244,3 +244,68 @@ TEST(Scenario, NameDefaultsToTheFileStem) {
 }
 
 }  // namespace
+
+TEST(Scenario, AvoiderKindAndEverySettingRoundTrip) {
+  const std::string text = replaced(
+      k_valid, R"("duration": 20)",
+      R"("duration": 20,
+  "avoider": {"kind": "velocity-obstacle", "aim": "nearest", "hold_distance": 12,
+              "gap_clearance": 30, "side_hysteresis": 0.5, "turn_gain": 3,
+              "potential_field": {"vortex_gain": 4, "repulsion_gain": 5000},
+              "velocity_obstacle": {"carrot_distance": 80, "margin": 7, "horizon": 6,
+                                    "heading_resolution": 0.02, "speed_levels": 3,
+                                    "speed_low": 0.6, "speed_high": 1.2, "side_penalty": 0.4,
+                                    "turn_gain": 1.5, "escape_time": 2}})");
+  const uav::ScenarioSpec s = uav::scenario_from_json(text, FUZZYNAV_RULES_DIR, "t.json");
+  EXPECT_EQ(s.avoider_kind, uav::AvoiderKind::velocity_obstacle);
+  EXPECT_EQ(s.avoider.aim, uav::AvoiderParams::Aim::nearest);
+  EXPECT_EQ(s.avoider.hold_distance, 12.0);
+  EXPECT_EQ(s.avoider.gap_clearance, 30.0);
+  EXPECT_EQ(s.avoider.side_hysteresis, 0.5);
+  EXPECT_EQ(s.avoider.turn_gain, 3.0);
+  EXPECT_EQ(s.potential_field.vortex_gain, 4.0);
+  EXPECT_EQ(s.potential_field.repulsion_gain, 5000.0);
+  EXPECT_EQ(s.velocity_obstacle.carrot_distance, 80.0);
+  EXPECT_EQ(s.velocity_obstacle.margin, 7.0);
+  EXPECT_EQ(s.velocity_obstacle.horizon, 6.0);
+  EXPECT_EQ(s.velocity_obstacle.heading_resolution, 0.02);
+  EXPECT_EQ(s.velocity_obstacle.speed_levels, 3);
+  EXPECT_EQ(s.velocity_obstacle.speed_low, 0.6);
+  EXPECT_EQ(s.velocity_obstacle.speed_high, 1.2);
+  EXPECT_EQ(s.velocity_obstacle.side_penalty, 0.4);
+  EXPECT_EQ(s.velocity_obstacle.turn_gain, 1.5);
+  EXPECT_EQ(s.velocity_obstacle.escape_time, 2.0);
+  // Written back (only the settings of the kind in use) and read again: the same spec.
+  const uav::ScenarioSpec back = uav::scenario_from_json(uav::scenario_to_json(s));
+  EXPECT_EQ(uav::scenario_to_json(back), uav::scenario_to_json(s));
+  EXPECT_EQ(back.velocity_obstacle.escape_time, 2.0);
+  EXPECT_EQ(back.avoider.turn_gain, 3.0);
+  // The Simulation builds the policy of that kind.
+  EXPECT_STREQ(uav::Simulation(s).policy().kind(), "velocity-obstacle");
+  uav::ScenarioSpec apf = s;
+  apf.avoider_kind = uav::AvoiderKind::potential_field;
+  EXPECT_STREQ(uav::Simulation(apf).policy().kind(), "apf");
+}
+
+TEST(Scenario, BadAvoiderSettingsNameThePlace) {
+  auto with = [](const std::string& avoider) {
+    return error_of(replaced(k_valid, R"("duration": 20)",
+                             R"("duration": 20, "avoider": )" + avoider));
+  };
+  EXPECT_EQ(with(R"({"kind": "magic"})"),
+            "t.json: /avoider/kind: expected \"fuzzy\", \"apf\" or \"velocity-obstacle\", got "
+            "\"magic\"");
+  EXPECT_EQ(with(R"({"aim": "middle"})"),
+            "t.json: /avoider/aim: expected \"nearest\" or \"silhouette\", got \"middle\"");
+  EXPECT_NE(with(R"({"velocity_obstacle": {"speed_levels": 2.5}})")
+                .find("/avoider/velocity_obstacle/speed_levels: expected a whole number in [1, "
+                      "64], got 2.5"),
+            std::string::npos);
+  EXPECT_NE(with(R"({"potential_field": {"vortex": 1}})").find("/avoider/potential_field/vortex"),
+            std::string::npos);
+  EXPECT_NE(with(R"({"kind": "apf", "potential_field": {"influence_distance": -3}})")
+                .find("/avoider/potential_field/influence_distance"),
+            std::string::npos);
+  EXPECT_NE(with(R"({"turn_gain": 0.5})").find("/avoider/turn_gain: must be in [1, 10], got 0.5"),
+            std::string::npos);
+}

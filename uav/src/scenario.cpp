@@ -426,7 +426,7 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
       VelocityObstacleParams& q = s.velocity_obstacle;
       r.object(*vo, at,
                {"carrot_distance", "margin", "horizon", "heading_resolution", "speed_levels",
-                "speed_low", "speed_high", "side_penalty"});
+                "speed_low", "speed_high", "side_penalty", "turn_gain", "escape_time"});
       r.number(*vo, at, "carrot_distance", q.carrot_distance);
       r.number(*vo, at, "margin", q.margin);
       r.number(*vo, at, "horizon", q.horizon);
@@ -442,6 +442,8 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
       r.number(*vo, at, "speed_low", q.speed_low);
       r.number(*vo, at, "speed_high", q.speed_high);
       r.number(*vo, at, "side_penalty", q.side_penalty);
+      r.number(*vo, at, "turn_gain", q.turn_gain);
+      r.number(*vo, at, "escape_time", q.escape_time);
     }
     if (const auto aim = it->find("aim"); aim != it->end()) {
       const std::string v = r.string(*aim, "/avoider/aim");
@@ -604,7 +606,9 @@ std::string scenario_to_json(const ScenarioSpec& s) {
                                            {"speed_levels", q.speed_levels},
                                            {"speed_low", q.speed_low},
                                            {"speed_high", q.speed_high},
-                                           {"side_penalty", q.side_penalty}};
+                                           {"side_penalty", q.side_penalty},
+                                           {"turn_gain", q.turn_gain},
+                                           {"escape_time", q.escape_time}};
   }
   doc["rulebase"] = s.rulebase;
   Json obstacles = Json::array();
