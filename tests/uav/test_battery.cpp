@@ -69,7 +69,7 @@ std::string layout_json(ScenarioSpec s) {
   return uav::scenario_to_json(s);
 }
 
-double motion_speed(const uav::MotionSpec& motion) {
+double test_speed_of(const uav::MotionSpec& motion) {
   return std::visit(
       [](const auto& m) -> double {
         using M = std::decay_t<decltype(m)>;
@@ -188,7 +188,7 @@ TEST_P(EveryLayout, ValidatesAndIsOfItsClass) {
     }
     for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
       const uav::ObstacleSpec& o = s.obstacles[i];
-      const double speed = motion_speed(o.motion);
+      const double speed = test_speed_of(o.motion);
       if (moving_kind) {
         EXPECT_GT(speed, 0.0) << s.name << " obstacle " << i;
         EXPECT_LT(speed, s.path.speed) << s.name << " obstacle " << i;

@@ -357,18 +357,7 @@ ScenarioSpec generate_layout(LayoutKind kind, std::uint64_t seed, std::size_t in
 
 bool in_target_class(const ScenarioSpec& spec) {
   for (const ObstacleSpec& o : spec.obstacles) {
-    const double speed = std::visit(
-        [](const auto& m) -> double {
-          using M = std::decay_t<decltype(m)>;
-          if constexpr (std::is_same_v<M, StaticMotion>) {
-            return 0.0;
-          } else if constexpr (std::is_same_v<M, ConstantVelocityMotion>) {
-            return m.velocity.norm();
-          } else {
-            return m.speed;
-          }
-        },
-        o.motion);
+    const double speed = motion_speed(o.motion);
     if (speed == 0.0) continue;
     if (!(speed < spec.path.speed)) return false;
     if (Obstacle(o).signed_distance(spec.start_position) <= spec.sensor.range) return false;

@@ -141,6 +141,21 @@ Vec2 nearest_on_segment(const Vec2& a, const Vec2& b, const Vec2& p) noexcept {
 }  // namespace
 }  // namespace detail
 
+double motion_speed(const MotionSpec& motion) noexcept {
+  return std::visit(
+      [](const auto& m) -> double {
+        using M = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<M, StaticMotion>) {
+          return 0.0;
+        } else if constexpr (std::is_same_v<M, ConstantVelocityMotion>) {
+          return m.velocity.norm();
+        } else {
+          return m.speed;
+        }
+      },
+      motion);
+}
+
 void validate(const ObstacleSpec& spec, std::string_view where) {
   using detail::fail;
   if (!detail::finite(spec.position)) {

@@ -69,18 +69,7 @@ void validate_obstacle(const ObstacleSpec& o, const std::string& where) {
       }
     }
   }
-  const double speed = std::visit(
-      [](const auto& m) -> double {
-        using M = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<M, StaticMotion>) {
-          return 0.0;
-        } else if constexpr (std::is_same_v<M, ConstantVelocityMotion>) {
-          return m.velocity.norm();
-        } else {
-          return m.speed;
-        }
-      },
-      o.motion);
+  const double speed = motion_speed(o.motion);
   if (!(speed <= k_max_speed)) bad(where + "/motion/speed", "must be at most 1e5 ft/s", speed);
   if (const auto* w = std::get_if<WaypointMotion>(&o.motion)) {
     for (std::size_t i = 0; i < w->waypoints.size(); ++i) {

@@ -69,6 +69,10 @@ struct ProportionalNavigationMotion {
 using MotionSpec = std::variant<StaticMotion, ConstantVelocityMotion, WaypointMotion,
                                 PurePursuitMotion, ProportionalNavigationMotion>;
 
+/// The speed a motion flies at, ft/s: 0 when static, |velocity| for a constant velocity, the
+/// `speed` field otherwise.
+[[nodiscard]] double motion_speed(const MotionSpec& motion) noexcept;
+
 /// Everything that defines an obstacle: what a scenario file describes.
 /// Suggested JSON keys, which the validation messages use as the place:
 /// `shape` (`radius` | `vertices`), `motion` (`velocity`, `waypoints`, `speed`,
