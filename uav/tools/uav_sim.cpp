@@ -31,6 +31,7 @@ constexpr int k_check_failed = 3;
 
 const char* const k_usage_text =
     "usage: uav-sim SCENARIO.json... --out DIR [--figure SVG]... [--check] [--quiet]\n"
+    "       uav-sim battery [OPTIONS]   random layouts, three avoiders (uav-sim battery --help)\n"
     "\n"
     "Runs each scenario and writes DIR/NAME/trajectory.csv, DIR/NAME/metrics.json,\n"
     "DIR/NAME/figure.svg and DIR/index.html (every figure and the metrics on one page),\n"
