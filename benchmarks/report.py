@@ -58,6 +58,18 @@ def fmt_err(e):
     return s
 
 
+def impossible_speedup(ratio, threads):
+    """A 2-thread call uses at most 2 cores' worth of time: a ratio above the thread count (5 %
+    slack) is a measurement error (different moments of a drifting machine), never a result."""
+    return ratio > threads * 1.05
+
+
+def speedup_cell(ratio, threads):
+    if impossible_speedup(ratio, threads):
+        return f"{ratio:.2f}× one thread: **measurement error** (above {threads} threads)"
+    return f"{ratio:.2f}× one thread"
+
+
 def verdict(ok):
     return "**met**" if ok else "**missed**"
 
@@ -150,7 +162,7 @@ def main():
           f"{al['fuzzylite']:g} |")
         w(f"| batch, 1 thread (wall) | {fmt_ns(t_b1)} | {t_fl / t_b1:.1f}× | | |")
         w(f"| batch, 2 threads (wall) | {fmt_ns(t_b2)} | {t_fl / t_b2:.1f}× | "
-          f"| {t_b1 / t_b2:.2f}× one thread |")
+          f"| {speedup_cell(t_b1 / t_b2, 2)} |")
         w("")
         w(f"fuzzynav at fuzzylite's resolution vs fuzzylite: max |difference| "
           f"{fmt_err(e['diff_flres_vs_fuzzylite'])}.")
@@ -235,15 +247,21 @@ def main():
           f"{verdict(s['speedup'] >= TSK_SPEEDUP)} |")
     worst = min(summary, key=lambda s: s["batch"]) if summary else None
     if worst:
+        errors = [s for s in summary if impossible_speedup(s["batch"], 2)]
+        result = ("**not established**: measurement errors (ratios above the thread count) in "
+                  + ", ".join(s["name"] for s in errors)) if errors else verdict(
+                      worst["batch"] >= BATCH_SPEEDUP)
         w(f"| batch at 2 threads ≥ {BATCH_SPEEDUP:g}× one thread | "
           + ", ".join(f"{s['name']} {s['batch']:.2f}×" for s in summary)
-          + f" | {verdict(worst['batch'] >= BATCH_SPEEDUP)} |")
+          + f" | {result} |")
     allocs = max((s["allocs"] for s in summary), default=0)
     w(f"| zero heap allocations per evaluation | max {allocs:g} over every engine and variant "
       f"| {verdict(allocs == 0)} |")
     if python:
-        w(f"| Python batch ≤ {PYTHON_RATIO:g}× C++ (issue #4) | {python['ratio']:.2f}× | "
-          f"{verdict(python['ratio'] <= PYTHON_RATIO)} |")
+        # The Python call runs the same C++ loop plus a copy: below about 0.95 it cannot be true.
+        ok = ("**measurement error** (Python faster than the C++ it calls)"
+              if python["ratio"] < 0.95 else verdict(python["ratio"] <= PYTHON_RATIO))
+        w(f"| Python batch ≤ {PYTHON_RATIO:g}× C++ (issue #4) | {python['ratio']:.2f}× | {ok} |")
     if fig9_cpu is not None:
         w(f"| Figure-9 set < {FIG9_CPU_S:g} s CPU | {fig9_cpu * 1e3:.1f} ms | "
           f"{verdict(fig9_cpu < FIG9_CPU_S)} |")

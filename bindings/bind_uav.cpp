@@ -390,24 +390,8 @@ scenario : Scenario
          const std::vector<std::string>& models, const std::vector<std::string>& avoiders,
          const std::filesystem::path& rulebase, unsigned threads) {
         uav::BatteryOptions o;
-        o.kinds.clear();
-        for (const std::string& k : kinds) {
-          const auto kind = uav::layout_kind(k);
-          if (!kind) {
-            throw uav::Error("battery: unknown kind '" + k +
-                             "' (kinds: static, moving, hostile, clutter, narrow-gap, near-end, "
-                             "waypoints)");
-          }
-          o.kinds.push_back(*kind);
-        }
-        o.models.clear();
-        for (const std::string& name : models) {
-          if (name != "unicycle" && name != "paper") {
-            throw uav::Error("battery: unknown model '" + name + "' (models: unicycle, paper)");
-          }
-          o.models.push_back(name == "paper" ? uav::VehicleModel::paper
-                                             : uav::VehicleModel::unicycle);
-        }
+        o.kinds = uav::layout_kinds(kinds);
+        o.models = uav::vehicle_models(models);
         o.count = count;
         o.seed = seed;
         o.avoiders = avoiders;

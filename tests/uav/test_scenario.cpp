@@ -246,9 +246,8 @@ TEST(Scenario, NameDefaultsToTheFileStem) {
 }  // namespace
 
 TEST(Scenario, AvoiderKindAndEverySettingRoundTrip) {
-  const std::string text = replaced(
-      k_valid, R"("duration": 20)",
-      R"("duration": 20,
+  const std::string text = replaced(k_valid, R"("duration": 20)",
+                                    R"("duration": 20,
   "avoider": {"kind": "velocity-obstacle", "aim": "nearest", "hold_distance": 12,
               "gap_clearance": 30, "side_hysteresis": 0.5, "turn_gain": 3,
               "potential_field": {"vortex_gain": 4, "repulsion_gain": 5000},
@@ -289,8 +288,8 @@ TEST(Scenario, AvoiderKindAndEverySettingRoundTrip) {
 
 TEST(Scenario, BadAvoiderSettingsNameThePlace) {
   auto with = [](const std::string& avoider) {
-    return error_of(replaced(k_valid, R"("duration": 20)",
-                             R"("duration": 20, "avoider": )" + avoider));
+    return error_of(
+        replaced(k_valid, R"("duration": 20)", R"("duration": 20, "avoider": )" + avoider));
   };
   EXPECT_EQ(with(R"({"kind": "magic"})"),
             "t.json: /avoider/kind: expected \"fuzzy\", \"apf\" or \"velocity-obstacle\", got "

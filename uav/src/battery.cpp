@@ -217,6 +217,33 @@ std::optional<LayoutKind> layout_kind(std::string_view name) noexcept {
   return std::nullopt;
 }
 
+std::vector<LayoutKind> layout_kinds(const std::vector<std::string>& names) {
+  std::vector<LayoutKind> out;
+  for (const std::string& name : names) {
+    const auto kind = layout_kind(name);
+    if (!kind) {
+      throw Error("battery: unknown kind '" + name +
+                  "' (kinds: static, moving, hostile, clutter, narrow-gap, near-end, waypoints)");
+    }
+    out.push_back(*kind);
+  }
+  return out;
+}
+
+std::vector<VehicleModel> vehicle_models(const std::vector<std::string>& names) {
+  std::vector<VehicleModel> out;
+  for (const std::string& name : names) {
+    if (name == to_string(VehicleModel::unicycle)) {
+      out.push_back(VehicleModel::unicycle);
+    } else if (name == to_string(VehicleModel::paper)) {
+      out.push_back(VehicleModel::paper);
+    } else {
+      throw Error("battery: unknown model '" + name + "' (models: unicycle, paper)");
+    }
+  }
+  return out;
+}
+
 ScenarioSpec generate_layout(LayoutKind kind, std::uint64_t seed, std::size_t index,
                              VehicleModel model, const std::string& rulebase) {
   Draw g(seed, kind, index, model);

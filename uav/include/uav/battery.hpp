@@ -27,6 +27,11 @@ enum class LayoutKind : std::uint8_t {
 [[nodiscard]] const char* to_string(LayoutKind kind) noexcept;
 /// The kind named `name`, or nothing.
 [[nodiscard]] std::optional<LayoutKind> layout_kind(std::string_view name) noexcept;
+/// The kinds named, in order; uav::Error "battery: unknown kind 'x' (kinds: ...)" otherwise.
+[[nodiscard]] std::vector<LayoutKind> layout_kinds(const std::vector<std::string>& names);
+/// The vehicle models named ("unicycle", "paper"), in order; uav::Error
+/// "battery: unknown model 'x' (models: unicycle, paper)" otherwise.
+[[nodiscard]] std::vector<VehicleModel> vehicle_models(const std::vector<std::string>& names);
 /// Every kind, in declaration order.
 [[nodiscard]] std::vector<LayoutKind> all_layout_kinds();
 
