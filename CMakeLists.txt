@@ -2,11 +2,13 @@ cmake_minimum_required(VERSION 3.25)
 project(fuzzynav VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Fuzzy-logic toolkit with a UAV path-tracking and obstacle-avoidance application")
 
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
-  set(FUZZYNAV_MASTER_PROJECT ON)
-else()
-  set(FUZZYNAV_MASTER_PROJECT OFF)
-endif()
+# On when fuzzynav is the top-level project, off under add_subdirectory/FetchContent; it
+# sets the defaults of the tests, tools, examples, install and Python options below. A
+# parent project may set it (as a cache or a normal variable) before add_subdirectory to
+# opt in or out.
+option(FUZZYNAV_MASTER_PROJECT
+       "Default the tests, tools, examples, install rules and Python package to on"
+       ${PROJECT_IS_TOP_LEVEL})
 
 option(FUZZYNAV_BUILD_TESTS "Build the tests" ${FUZZYNAV_MASTER_PROJECT})
 option(FUZZYNAV_BUILD_UAV "Build the UAV application (fuzzynav::uav)" ON)
@@ -37,7 +39,9 @@ else()
 endif()
 option(FUZZYNAV_BUILD_PYTHON "Build the Python package fuzzynav (pybind11)" ${fuzzynav_python_default})
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release by default, but only in a build of fuzzynav itself: a parent project's build
+# type (empty included) is the parent's to choose, even when it sets FUZZYNAV_MASTER_PROJECT.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
