@@ -18,6 +18,9 @@ option(FUZZYNAV_INSTALL "Generate the install target" ${FUZZYNAV_MASTER_PROJECT}
 option(FUZZYNAV_WERROR "Treat warnings as errors" OFF)
 option(FUZZYNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FUZZYNAV_TSAN "Build with ThreadSanitizer (the tests that share engines across threads)" OFF)
+option(FUZZYNAV_TEST_SUBDIR_CONSUMER
+       "Test a parent project that add_subdirectory()s fuzzynav (compiles the libraries again)"
+       OFF)
 option(FUZZYNAV_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
 if(FUZZYNAV_SANITIZE AND FUZZYNAV_TSAN)
   message(FATAL_ERROR "FUZZYNAV_SANITIZE and FUZZYNAV_TSAN cannot be combined")

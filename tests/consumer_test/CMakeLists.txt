@@ -1,6 +1,11 @@
 # Installs this build into a temporary prefix, then configures, builds and runs the
 # separate project tests/consumer against it (find_package(fuzzynav)). The steps are
 # chained with ctest fixtures, so `ctest -R consumer.run` runs all of them in order.
+# subdirectory.cmake does the same for a parent project that add_subdirectory()s fuzzynav.
+if(FUZZYNAV_TEST_SUBDIR_CONSUMER)
+  include(subdirectory.cmake)
+endif()
+
 if(NOT FUZZYNAV_INSTALL)
   return()
 endif()
