@@ -42,6 +42,8 @@ function(fuzzynav_add_test name)
   add_executable(${name} ${ARG_SOURCES} ${ARG_UNPARSED_ARGUMENTS})
   fuzzynav_target_options(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  # The tests' shared helpers: "common/seed.hpp" (FUZZYNAV_SEED).
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE
     FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZYNAV_RULES_DIR="${PROJECT_SOURCE_DIR}/rules")

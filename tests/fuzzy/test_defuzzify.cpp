@@ -1,6 +1,7 @@
 // The exact defuzzifiers against an independent, very fine numerical
 // integration written here: random piecewise-linear rulebases (one input,
-// one rule per output term), evaluated at random inputs.
+// one rule per output term), evaluated at random inputs, from a fixed seed that
+// FUZZYNAV_SEED changes.
 //
 // The reference recomputes everything from the spec with its own membership
 // formulas, implication and aggregation, and integrates the aggregated set
@@ -19,6 +20,8 @@
 
 #include <fuzzy/engine.hpp>
 
+#include "common/seed.hpp"
+
 namespace {
 
 using fuzzy::Defuzzifier;
@@ -26,10 +29,7 @@ using fuzzy::Shape;
 using fuzzy::SNorm;
 using fuzzy::TNorm;
 
-unsigned seed() {
-  const char* s = std::getenv("FUZZYNAV_TEST_SEED");
-  return s ? static_cast<unsigned>(std::strtoul(s, nullptr, 10)) : 20261214u;
-}
+unsigned seed() { return static_cast<unsigned>(fuzzynav_test::seed(20261214u)); }
 
 // Independent membership formulas for the piecewise-linear shapes.
 double ref_membership(const fuzzy::Term& t, double x) {

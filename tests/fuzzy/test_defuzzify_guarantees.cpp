@@ -9,7 +9,7 @@
 //
 // The property tests draw random rulebases (one input, one rule per output
 // term, every shape that an integral output can hold) with a fixed seed that
-// FUZZYNAV_TEST_SEED changes. Their reference membership of the aggregated set
+// FUZZYNAV_SEED changes. Their reference membership of the aggregated set
 // evaluates each term with fuzzy::membership (the shapes have their own tests)
 // and folds the degrees, the implication and the aggregation itself.
 
@@ -27,6 +27,8 @@
 #include <fuzzy/engine.hpp>
 #include <fuzzy/json.hpp>
 
+#include "common/seed.hpp"
+
 namespace {
 
 using fuzzy::Compatibility;
@@ -38,10 +40,7 @@ using fuzzy::TNorm;
 constexpr double k_band = 1e-9;  // docs/engine.md: the maximum methods' tolerance
 const double k_nan = std::numeric_limits<double>::quiet_NaN();
 
-unsigned seed() {
-  const char* s = std::getenv("FUZZYNAV_TEST_SEED");
-  return s ? static_cast<unsigned>(std::strtoul(s, nullptr, 10)) : 20261214u;
-}
+unsigned seed() { return static_cast<unsigned>(fuzzynav_test::seed(20261214u)); }
 
 // One input x in [0, 1] with a term `all` (1 everywhere), an output y.
 fuzzy::EngineSpec one_output(double lo, double hi, Defuzzifier d, SNorm aggregation,

@@ -18,6 +18,8 @@
 #include <fuzzy/norm.hpp>
 #include <fuzzy/variable.hpp>
 
+#include "common/seed.hpp"
+
 namespace {
 
 using fuzzy::Hedge;
@@ -29,10 +31,7 @@ constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double k_tol = 1e-12;
 constexpr double k_ulps = 1e-15;
 
-std::uint64_t seed() {
-  const char* s = std::getenv("FUZZYNAV_SEED");
-  return s != nullptr ? std::strtoull(s, nullptr, 10) : 20240611u;
-}
+std::uint64_t seed() { return fuzzynav_test::seed(20240611u); }
 
 /// Degrees to test the laws on: a grid with the special values 0, 1/2 and 1,
 /// values at the ends of the interval, and random values (some crowded near 0

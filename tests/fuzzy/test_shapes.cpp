@@ -23,6 +23,7 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/term.hpp>
 
+#include "common/seed.hpp"
 #include "compiled_term.hpp"
 
 namespace {
@@ -35,10 +36,7 @@ constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double k_inf = std::numeric_limits<double>::infinity();
 constexpr double k_heights[] = {1.0, 0.75, 0.5, 0.1};
 
-std::uint64_t seed() {
-  const char* s = std::getenv("FUZZYNAV_SEED");
-  return s != nullptr ? std::strtoull(s, nullptr, 10) : 20240611u;
-}
+std::uint64_t seed() { return fuzzynav_test::seed(20240611u); }
 
 std::string test_name(Shape shape) {
   std::string s(fuzzy::to_string(shape));

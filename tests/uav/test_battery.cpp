@@ -29,6 +29,8 @@
 #include <uav/avoider.hpp>
 #include <uav/scenario.hpp>
 
+#include "common/seed.hpp"
+
 namespace {
 
 using uav::LayoutKind;
@@ -40,10 +42,7 @@ const std::string k_rules =
     (std::filesystem::path(FUZZYNAV_SOURCE_DIR) / "rules" / "uav_avoidance.json").string();
 const std::vector<VehicleModel> k_models = {VehicleModel::unicycle, VehicleModel::paper};
 
-std::uint64_t seed() {
-  const char* s = std::getenv("FUZZYNAV_SEED");
-  return s != nullptr ? std::strtoull(s, nullptr, 10) : 1u;
-}
+std::uint64_t seed() { return fuzzynav_test::seed(1u); }
 
 std::string label(LayoutKind kind, VehicleModel model) {
   std::string s = std::string(uav::to_string(kind)) + "_" + uav::to_string(model);
