@@ -21,6 +21,8 @@ option(FUZZYNAV_TSAN "Build with ThreadSanitizer (the tests that share engines a
 option(FUZZYNAV_TEST_SUBDIR_CONSUMER
        "Test a parent project that add_subdirectory()s fuzzynav (compiles the libraries again)"
        OFF)
+option(FUZZYNAV_TEST_FORMAT
+       "Test that the C/C++ sources are clang-format clean (scripts/check-format.sh)" OFF)
 option(FUZZYNAV_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
 if(FUZZYNAV_SANITIZE AND FUZZYNAV_TSAN)
   message(FATAL_ERROR "FUZZYNAV_SANITIZE and FUZZYNAV_TSAN cannot be combined")

@@ -12,7 +12,7 @@ packages=(
   python3-venv python3-pip python3-setuptools python3-wheel
   python3-nbclient python3-nbformat python3-ipykernel
   libfuzzylite-dev fuzzylite
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
 )
 
 missing=()

@@ -20,3 +20,10 @@ add_subdirectory(hardening)
 if(TARGET fuzzynav_python)
   add_subdirectory(python)
 endif()
+
+# The sources are clang-format clean (on in the release preset: once per CI run). Fails, and
+# does not skip, when clang-format is missing: scripts/install-deps.sh installs it.
+if(FUZZYNAV_TEST_FORMAT)
+  add_test(NAME format.clang_format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-format.sh")
+  set_tests_properties(format.clang_format PROPERTIES LABELS format)
+endif()
