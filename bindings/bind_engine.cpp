@@ -1,10 +1,13 @@
 // fuzzynav.Engine: fuzzy::Engine with numpy in and out; evaluate_batch releases the GIL.
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -79,31 +82,57 @@ void require_all(const fuzzy::NamedInputs& named, const char* where) {
   }
 }
 
-/// One sample from a dict {name: value} and/or keyword arguments, or a sequence in input order.
+/// Whether `x` is a pandas DataFrame (returned results take its index).
+bool is_pandas_frame(const py::handle& x) {
+  return py::hasattr(x, "columns") && py::hasattr(x, "index") &&
+         py::str(x.get_type().attr("__module__")).cast<std::string>().rfind("pandas", 0) == 0;
+}
+
+/// Whether `x` is one labelled row (a pandas Series): index labels, a dtype, no columns.
+bool is_series(const py::handle& x) {
+  return !py::isinstance<py::array>(x) && py::hasattr(x, "index") && py::hasattr(x, "dtype") &&
+         py::hasattr(x, "items") && !py::hasattr(x, "columns");
+}
+
+/// One sample: `inputs` by name (a dict, a Mapping, a pandas Series: matched by label) and/or
+/// keyword arguments, or `inputs` a sequence in input order. Every value through number().
 std::vector<double> sample_of(const fuzzy::Engine& e, const py::object& inputs,
                               const py::kwargs& kwargs, const char* where) {
   const std::size_t k = e.input_count();
-  if (!inputs.is_none() && !py::isinstance<py::dict>(inputs)) {
-    if (kwargs.size() > 0) {
-      throw fuzzy::Error(std::string(where) +
-                         ": give the inputs as a sequence or by name, not both");
-    }
-    std::vector<double> values = inputs.cast<std::vector<double>>();
-    if (values.size() != k) {
-      throw fuzzy::Error(std::string(where) + ": expected " + std::to_string(k) + " inputs (" +
-                         join_names(input_names(e)) + "), got " + std::to_string(values.size()));
-    }
-    return values;
-  }
   std::vector<double> values(k);
   fuzzy::NamedInputs named(e);
-  const auto take = [&](const py::dict& d) {
-    for (const auto& [key, value] : d) {
-      values[claim(named, key.cast<std::string>(), where)] = value.cast<double>();
-    }
+  const auto take = [&](const std::string& name, const py::handle& value) {
+    const std::size_t i = claim(named, name, where);
+    values[i] = number(value, where, name);
   };
-  if (!inputs.is_none()) take(inputs.cast<py::dict>());
-  take(kwargs);
+  if (!inputs.is_none()) {
+    if (py::hasattr(inputs, "columns") && !py::isinstance<py::dict>(inputs)) {
+      throw fuzzy::Error(std::string(where) +
+                         ": got a table (columns); give one sample as a dict, a Series or a "
+                         "sequence, or use evaluate_batch for a table");
+    }
+    if (!for_each_named(inputs, where, take)) {
+      if (kwargs.size() > 0) {
+        throw fuzzy::Error(std::string(where) +
+                           ": give the inputs as a sequence or by name, not both");
+      }
+      if (py::isinstance<py::str>(inputs) || !py::isinstance<py::sequence>(inputs)) {
+        throw fuzzy::Error(std::string(where) + ": expected a dict, a Series or a sequence of " +
+                           std::to_string(k) + " numbers (" + join_names(input_names(e)) +
+                           "), got " + describe(inputs));
+      }
+      const auto seq = py::reinterpret_borrow<py::sequence>(inputs);
+      if (seq.size() != k) {
+        throw fuzzy::Error(std::string(where) + ": expected " + std::to_string(k) + " inputs (" +
+                           join_names(input_names(e)) + "), got " + std::to_string(seq.size()));
+      }
+      for (std::size_t i = 0; i < k; ++i) {
+        values[i] = number(seq[i], where, e.spec().inputs[i].name);
+      }
+      return values;
+    }
+  }
+  for (const auto& [key, value] : kwargs) take(key.cast<std::string>(), value);
   require_all(named, where);
   return values;
 }
@@ -118,40 +147,64 @@ py::dict outputs_dict(const fuzzy::Engine& e, std::span<const double> values) {
 
 using FArray = py::array_t<double, py::array::f_style | py::array::forcecast>;
 
-/// Runs the batch (rows = samples) into a new Fortran-ordered (n, m) array, GIL released.
+/// Rows per thread evaluated between two checks for a signal (Ctrl-C): some tens of ms.
+constexpr Eigen::Index k_rows_per_check = Eigen::Index{1} << 15;
+
+/// Runs the batch (rows = samples) into a new Fortran-ordered (n, m) array. The GIL is
+/// released while the C++ computes; it is taken back between blocks of rows to run Python's
+/// signal handlers, so that Ctrl-C raises KeyboardInterrupt within one block. Every row is
+/// computed by the same fuzzy::Engine::evaluate_batch, whatever the blocks.
 FArray run_batch(const fuzzy::Engine& e, const Eigen::Ref<const Eigen::MatrixXd>& in,
                  unsigned threads) {
-  const auto m = static_cast<py::ssize_t>(e.output_count());
-  FArray out({static_cast<py::ssize_t>(in.rows()), m});
-  Eigen::Map<Eigen::MatrixXd> out_map(out.mutable_data(), in.rows(), m);
-  py::gil_scoped_release release;
-  e.evaluate_batch(in, out_map, threads);
+  const Eigen::Index n = in.rows();
+  const auto m = static_cast<Eigen::Index>(e.output_count());
+  FArray out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(m)});
+  Eigen::Map<Eigen::MatrixXd> out_map(out.mutable_data(), n, m);
+  const unsigned workers =
+      threads == 0 ? std::max(1U, std::thread::hardware_concurrency()) : threads;
+  const Eigen::Index block = k_rows_per_check * static_cast<Eigen::Index>(workers);
+  Eigen::Index lo = 0;
+  do {
+    const Eigen::Index rows = std::min(block, n - lo);
+    {
+      py::gil_scoped_release release;
+      e.evaluate_batch(in.middleRows(lo, rows), out_map.middleRows(lo, rows), threads);
+    }
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    lo += rows;
+  } while (lo < n);
   return out;
 }
 
 py::object evaluate_batch(const fuzzy::Engine& e, const py::object& inputs, unsigned threads) {
+  const char* where = "evaluate_batch";
   const auto k = static_cast<Eigen::Index>(e.input_count());
-  if (py::isinstance<py::dict>(inputs)) {
-    const py::dict d = inputs.cast<py::dict>();
-    std::vector<FArray> columns(static_cast<std::size_t>(k));
-    fuzzy::NamedInputs named(e);
-    py::ssize_t n = -1;
-    for (const auto& [key, value] : d) {
-      const std::string name = key.cast<std::string>();
-      const std::size_t i = claim(named, name, "evaluate_batch");
-      FArray column = FArray::ensure(value);
-      if (!column || column.ndim() != 1) {
-        throw fuzzy::Error("evaluate_batch: input '" + name + "' must be a 1-D array of numbers");
-      }
-      if (n >= 0 && column.shape(0) != n) {
-        throw fuzzy::Error("evaluate_batch: input '" + name + "' has " +
-                           std::to_string(column.shape(0)) + " values, the others " +
-                           std::to_string(n));
-      }
-      n = column.shape(0);
-      columns[i] = std::move(column);
-    }
-    require_all(named, "evaluate_batch");
+  if (is_series(inputs)) {
+    throw fuzzy::Error(std::string(where) +
+                       ": got a Series (one sample); use evaluate for one sample, or give a "
+                       "DataFrame, a dict of columns or an (n, k) array");
+  }
+  std::vector<FArray> columns(static_cast<std::size_t>(k));
+  fuzzy::NamedInputs named(e);
+  py::ssize_t n = -1;
+  const bool by_name =
+      for_each_named(inputs, where, [&](const std::string& name, const py::handle& value) {
+        const std::size_t i = claim(named, name, where);
+        FArray column = FArray::ensure(numbers(value, where, name));
+        if (!column || column.ndim() != 1) {
+          throw fuzzy::Error(std::string(where) + ": input '" + name +
+                             "' must be a 1-D array of numbers");
+        }
+        if (n >= 0 && column.shape(0) != n) {
+          throw fuzzy::Error(std::string(where) + ": input '" + name + "' has " +
+                             std::to_string(column.shape(0)) + " values, the others " +
+                             std::to_string(n));
+        }
+        n = column.shape(0);
+        columns[i] = std::move(column);
+      });
+  if (by_name) {
+    require_all(named, where);
     Eigen::MatrixXd in(n < 0 ? 0 : n, k);
     for (Eigen::Index i = 0; i < k; ++i) {
       in.col(i) =
@@ -163,9 +216,13 @@ py::object evaluate_batch(const fuzzy::Engine& e, const py::object& inputs, unsi
       result[py::str(e.spec().outputs[o].name)] =
           out[py::make_tuple(py::slice(py::none(), py::none(), py::none()), o)];
     }
+    if (is_pandas_frame(inputs)) {
+      return py::module_::import("pandas").attr("DataFrame")(result,
+                                                             "index"_a = inputs.attr("index"));
+    }
     return result;
   }
-  const FArray in = FArray::ensure(inputs);
+  const FArray in = FArray::ensure(numbers(inputs, where, ""));
   if (!in) throw fuzzy::Error("evaluate_batch: expected an (n, k) array or a dict of arrays");
   if (in.ndim() == 1 && k == 1) {
     return run_batch(e, Eigen::Map<const Eigen::MatrixXd>(in.data(), in.shape(0), 1), threads);
@@ -237,7 +294,7 @@ py::object membership(const fuzzy::Engine& e, const std::string& variable, const
 }  // namespace
 
 void bind_engine(py::module_& m) {
-  py::class_<fuzzy::Engine, std::shared_ptr<fuzzy::Engine>>(m, "Engine", R"doc(
+  py::class_<fuzzy::Engine, std::shared_ptr<fuzzy::Engine>> engine(m, "Engine", R"doc(
 A compiled, immutable fuzzy inference engine.
 
 Build it from an `EngineSpec`, a file (`Engine.load`) or JSON (`Engine.from_json`).
@@ -255,8 +312,10 @@ Examples
 >>> tipper = fz.Engine.load(fz.data_path("rules", "tipper.json"))
 >>> tipper.evaluate(service=3, food=8)["tip"]  # doctest: +ELLIPSIS
 13.98...
-)doc")
-      .def(py::init<fuzzy::EngineSpec>(), "spec"_a)
+)doc");
+  // The public name, also in the signatures pybind11 writes into the docstrings below.
+  engine.attr("__module__") = "fuzzynav";
+  engine.def(py::init<fuzzy::EngineSpec>(), "spec"_a)
       .def_static(
           "load",
           [](const std::filesystem::path& path, const std::optional<std::string>& format,
@@ -296,7 +355,7 @@ Builds an engine from rulebase text in `format` (``"json"``, ``"fll"``, ``"fis"`
       .def_static(
           "from_json",
           [](const py::object& source) {
-            return fuzzy::Engine(fuzzy::from_json(json_text(source)));
+            return fuzzy::Engine(spec_from_json(source, "fuzzynav.Engine.load"));
           },
           "source"_a, R"doc(
 Builds an engine from a JSON rulebase.
@@ -304,7 +363,8 @@ Builds an engine from a JSON rulebase.
 Parameters
 ----------
 source : str or dict
-    The JSON text, or the same structure as Python dicts and lists.
+    The JSON text, or the same structure as Python dicts and lists. Not a file name:
+    `Engine.load` reads files (a path given here is a FuzzyError saying so).
 
 Returns
 -------
@@ -356,15 +416,17 @@ Engine
             e.evaluate(x, y);
             return outputs_dict(e, y);
           },
-          "inputs"_a = py::none(), R"doc(
+          "inputs"_a = py::none(), py::pos_only(), R"doc(
 Evaluates one sample.
 
 Parameters
 ----------
-inputs : dict or sequence of float, optional
-    ``{name: value}``, or the values in the order of `input_names`.
+inputs : dict, pandas.Series or sequence of float, optional (positional only)
+    ``{name: value}`` or a Series (matched by name, e.g. ``engine.evaluate(df.iloc[0])``),
+    or the values in the order of `input_names`.
 **kwargs : float
-    Inputs by name: ``engine.evaluate(service=3, food=8)``.
+    Inputs by name: ``engine.evaluate(service=3, food=8)`` (an input may be called
+    ``inputs``).
 
 Returns
 -------
@@ -375,45 +437,58 @@ dict
 Raises
 ------
 FuzzyError
-    For a missing, unknown or repeated input.
+    For a missing, unknown or repeated input, or a value that is not a number (naming
+    the input and the value).
 )doc")
-      .def("evaluate_batch", &evaluate_batch, "inputs"_a, "threads"_a = 1, R"doc(
+      .def("evaluate_batch", &evaluate_batch, "inputs"_a, py::pos_only(), "threads"_a = 1,
+           R"doc(
 Evaluates many samples; the GIL is released during the computation.
 
 Parameters
 ----------
-inputs : array_like of shape (n, k), or dict of 1-D arrays
+inputs : array_like of shape (n, k), dict of 1-D arrays, or pandas.DataFrame
     Rows are samples, columns the inputs in the order of `input_names` (a 1-D array
-    is accepted when k == 1); or ``{input name: array of n values}``.
+    is accepted when k == 1); or ``{input name: array of n values}``; or a DataFrame,
+    whose columns are matched by label (their order does not matter).
 threads : int, optional
     Threads to split the rows among; 0 = hardware concurrency. Default 1.
 
 Returns
 -------
-numpy.ndarray of shape (n, m), or dict
+numpy.ndarray of shape (n, m), dict, or pandas.DataFrame
     Columns are the outputs in the order of `output_names` (a Fortran-ordered
-    float64 array); for dict input, ``{output name: array of n values}``.
+    float64 array); for dict input, ``{output name: array of n values}``; for a
+    DataFrame, a DataFrame with the output names as columns and the same index.
 
 Raises
 ------
 FuzzyError
-    On a shape mismatch or a missing or unknown input name.
+    On a shape mismatch, a missing or unknown input name, or values that are not
+    numbers.
+KeyboardInterrupt
+    On Ctrl-C: the rows are computed in blocks and signals are checked between them.
 )doc")
       .def(
           "explain",
           [](const fuzzy::Engine& e, const py::object& inputs, std::size_t samples,
-             const py::kwargs& kwargs) {
+             py::kwargs kwargs) {
+            // `samples=` is the point count unless the engine has an input of that name.
+            if (kwargs.contains("samples") && !e.input_index("samples")) {
+              samples = py::cast<std::size_t>(kwargs.attr("pop")("samples"));
+            }
             return explain(e, sample_of(e, inputs, kwargs, "explain"), samples);
           },
-          "inputs"_a = py::none(), "samples"_a = 101, R"doc(
+          "inputs"_a = py::none(), "samples"_a = 101, py::pos_only(), R"doc(
 Evaluates one sample and reports every intermediate quantity.
 
 Parameters
 ----------
-inputs : dict or sequence of float, optional
+inputs : dict, pandas.Series or sequence of float, optional (positional only)
     As for `evaluate`; keyword arguments are accepted too.
 samples : int, optional
-    Points of each aggregated output set reported. Default 101.
+    Points of each aggregated output set reported. Default 101. Given by keyword
+    (``samples=51``) unless the engine has an input called ``samples``: that input
+    then takes the keyword, and the count is given positionally.
 
 Returns
 -------
@@ -442,6 +517,11 @@ float or numpy.ndarray
       .def(
           py::pickle([](const fuzzy::Engine& e) { return fuzzy::to_json(e.spec()); },
                      [](const std::string& text) { return fuzzy::Engine(fuzzy::from_json(text)); }))
+      .def("__copy__", [](const std::shared_ptr<fuzzy::Engine>& e) { return e; })
+      .def(
+          "__deepcopy__",
+          [](const std::shared_ptr<fuzzy::Engine>& e, const py::dict&) { return e; }, "memo"_a,
+          "An Engine is immutable: copies are the engine itself.")
       .def("__repr__", [](const fuzzy::Engine& e) {
         return "<fuzzynav.Engine '" + e.spec().name + "' (" + e.type() +
                "): " + join_names(input_names(e)) + " -> " + join_names(output_names(e)) + ">";

@@ -125,7 +125,7 @@ void bind_spec(py::module_& m) {
   m.attr("ACTIVATIONS") = py::tuple(py::cast(activation_names()));
 
   // ------------------------------------------------------------------------------ Term
-  py::class_<fuzzy::Term>(m, "Term", R"doc(
+  value_class<fuzzy::Term>(m, "Term", R"doc(
 A named membership function: a shape, its parameters and a height.
 
 Parameters
@@ -144,7 +144,8 @@ expression : str, optional
 Notes
 -----
 Parameters are checked when an `Engine` is built from the spec, with a located message.
-)doc")
+)doc",
+                           "fuzzynav")
       .def(py::init([](std::string name, const std::string& shape, std::vector<double> params,
                        double height, std::string expression) {
              fuzzy::Term t;
@@ -194,7 +195,7 @@ float or numpy.ndarray
       });
 
   // --------------------------------------------------------------------- InputVariable
-  py::class_<fuzzy::InputVariable>(m, "InputVariable", R"doc(
+  value_class<fuzzy::InputVariable>(m, "InputVariable", R"doc(
 An input variable: a name, a range [min, max] and its terms.
 
 Parameters
@@ -211,7 +212,8 @@ enabled : bool, optional
 Notes
 -----
 ``terms`` returns a copy: assign a new list to change it.
-)doc")
+)doc",
+                                    "fuzzynav")
       .def(py::init([](std::string name, double min, double max, std::vector<fuzzy::Term> terms,
                        bool lock_range, std::string description, bool enabled) {
              fuzzy::InputVariable v;
@@ -249,7 +251,7 @@ Notes
       });
 
   // -------------------------------------------------------------------- OutputVariable
-  py::class_<fuzzy::OutputVariable>(m, "OutputVariable", R"doc(
+  value_class<fuzzy::OutputVariable>(m, "OutputVariable", R"doc(
 An output variable: range, terms, aggregation, defuzzifier and default.
 
 Parameters
@@ -272,7 +274,8 @@ weighted_type : str, optional
 description : str, optional
 enabled : bool, optional
 lock_previous : bool, optional
-)doc")
+)doc",
+                                     "fuzzynav")
       .def(
           py::init([](std::string name, double min, double max, std::vector<fuzzy::Term> terms,
                       const std::string& defuzzifier, const std::optional<std::string>& aggregation,
@@ -347,7 +350,7 @@ lock_previous : bool, optional
       });
 
   // ------------------------------------------------------------------------ Activation
-  py::class_<fuzzy::Activation>(m, "Activation", R"doc(
+  value_class<fuzzy::Activation>(m, "Activation", R"doc(
 How a rule block chooses the fired rules that contribute.
 
 Parameters
@@ -360,7 +363,8 @@ threshold : float, optional
     first/last: minimum strength; threshold: the value compared with.
 comparison : str, optional
     threshold only: ``"<"``, ``"<="``, ``"=="``, ``"!="``, ``">="`` or ``">"``.
-)doc")
+)doc",
+                                 "fuzzynav")
       .def(py::init([](const std::string& kind, int count, double threshold,
                        const std::string& comparison) {
              return fuzzy::Activation{to_activation(kind), count, threshold,
@@ -384,7 +388,7 @@ comparison : str, optional
       });
 
   // ------------------------------------------------------------------------- RuleTable
-  py::class_<fuzzy::RuleTable>(m, "RuleTable", R"doc(
+  value_class<fuzzy::RuleTable>(m, "RuleTable", R"doc(
 A 2-D grid of consequents: cell (r, c) is the rule
 ``if <rows> is <row_terms[r]> and <columns> is <column_terms[c]> then <output> is <cells[r][c]>``.
 
@@ -398,7 +402,8 @@ row_terms, column_terms : list of str
 cells : list of list of str
     ``cells[r][c]``; an empty string means no rule.
 weight : float, optional
-)doc")
+)doc",
+                                "fuzzynav")
       .def(py::init([](std::string rows, std::string columns, std::string output,
                        std::vector<std::string> row_terms, std::vector<std::string> column_terms,
                        std::vector<std::vector<std::string>> cells, double weight) {
@@ -429,7 +434,7 @@ weight : float, optional
       });
 
   // ------------------------------------------------------------------------- RuleBlock
-  py::class_<fuzzy::RuleBlock>(m, "RuleBlock", R"doc(
+  value_class<fuzzy::RuleBlock>(m, "RuleBlock", R"doc(
 A block of rules sharing their operators.
 
 Parameters
@@ -447,7 +452,8 @@ activation : Activation or str, optional
 tables : list of RuleTable, optional
 description : str, optional
 enabled : bool, optional
-)doc")
+)doc",
+                                "fuzzynav")
       .def(
           py::init([](std::vector<std::string> rules, std::string name,
                       const std::string& conjunction, const std::string& disjunction,
@@ -498,7 +504,7 @@ enabled : bool, optional
       });
 
   // ------------------------------------------------------------------------ EngineSpec
-  py::class_<fuzzy::EngineSpec>(m, "EngineSpec", R"doc(
+  value_class<fuzzy::EngineSpec>(m, "EngineSpec", R"doc(
 The description of an engine: inputs, outputs and rule blocks. Plain data; build an
 `Engine` from it.
 
@@ -523,7 +529,8 @@ Examples
 ...     rule_blocks=[fz.RuleBlock(["if light is dark then power is high",
 ...                                "if light is bright then power is low"])])
 >>> engine = fz.Engine(spec)
-)doc")
+)doc",
+                                 "fuzzynav")
       .def(py::init([](std::string name, std::vector<fuzzy::InputVariable> inputs,
                        std::vector<fuzzy::OutputVariable> outputs,
                        std::vector<fuzzy::RuleBlock> rule_blocks, std::string description,
@@ -552,12 +559,21 @@ Examples
           [](fuzzy::EngineSpec& s, const std::string& c) { s.compatibility = to_compatibility(c); },
           "Whose numerical conventions the engine follows: ``\"exact\"`` or ``\"fuzzylite\"``.")
       .def("validate", &fuzzy::validate, "Raises FuzzyError (located message) if invalid.")
+      .def(py::pickle(
+          [](const fuzzy::EngineSpec& s) {
+            fuzzy::validate(s);  // fails now, with the place, rather than when unpickled
+            return fuzzy::to_json(s);
+          },
+          [](const std::string& text) { return fuzzy::from_json(text); }))
       .def(
           "to_json", [](const fuzzy::EngineSpec& s) { return fuzzy::to_json(s); },
           "The spec as a JSON rulebase (str).")
       .def_static(
-          "from_json", [](const py::object& source) { return fuzzy::from_json(json_text(source)); },
-          "source"_a, "Reads and validates a JSON rulebase given as str or dict.")
+          "from_json",
+          [](const py::object& source) { return spec_from_json(source, "fuzzynav.Engine.load"); },
+          "source"_a,
+          "Reads and validates a JSON rulebase given as str or dict (not a file name: "
+          "`Engine.load` reads files).")
       .def(py::self == py::self)
       .def("__repr__", [](const fuzzy::EngineSpec& s) {
         std::ostringstream out;

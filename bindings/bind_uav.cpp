@@ -1,6 +1,7 @@
 // fuzzynav.uav: scenarios, runs (numpy arrays and a metrics dict) and the fuzzy avoider alone.
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -18,6 +19,7 @@
 #include <fuzzy/engine.hpp>
 #include <uav/avoider.hpp>
 #include <uav/battery.hpp>
+#include <uav/error.hpp>
 #include <uav/obstacle.hpp>
 #include <uav/path.hpp>
 #include <uav/report.hpp>
@@ -111,24 +113,47 @@ py::list obstacles_list(const Run& run) {
   return out;
 }
 
-uav::AvoiderParams avoider_params(double engage_distance, double release_distance,
-                                  double release_time, double head_on_band, double weight_floor,
-                                  double escape_speed) {
-  uav::AvoiderParams p;
-  p.engage_distance = engage_distance;
-  p.release_distance = release_distance;
-  p.release_time = release_time;
-  p.head_on_band = head_on_band;
-  p.weight_floor = weight_floor;
-  p.escape_speed = escape_speed;
-  return p;
+uav::AvoiderParams::Aim aim_of(const std::string& name) {
+  if (name == "nearest") return uav::AvoiderParams::Aim::nearest;
+  if (name == "silhouette") return uav::AvoiderParams::Aim::silhouette;
+  throw uav::Error("avoider: unknown aim '" + name + "' (aims: nearest, silhouette)");
 }
+
+const char* aim_name(uav::AvoiderParams::Aim aim) {
+  return aim == uav::AvoiderParams::Aim::nearest ? "nearest" : "silhouette";
+}
+
+/// The keyword arguments of Avoider() and Avoider.load(), in uav::AvoiderParams's order.
+struct ParamArgs {
+  double engage_distance, release_distance, release_time, hold_distance, head_on_band, weight_floor,
+      escape_speed;
+  std::string aim;
+  double gap_clearance, side_hysteresis, turn_gain;
+
+  [[nodiscard]] uav::AvoiderParams params() const {
+    uav::AvoiderParams p;
+    p.engage_distance = engage_distance;
+    p.release_distance = release_distance;
+    p.release_time = release_time;
+    p.hold_distance = hold_distance;
+    p.head_on_band = head_on_band;
+    p.weight_floor = weight_floor;
+    p.escape_speed = escape_speed;
+    p.aim = aim_of(aim);
+    p.gap_clearance = gap_clearance;
+    p.side_hysteresis = side_hysteresis;
+    p.turn_gain = turn_gain;
+    return p;
+  }
+};
 
 py::dict params_dict(const uav::AvoiderParams& p) {
   return py::dict("engage_distance"_a = p.engage_distance,
                   "release_distance"_a = p.release_distance, "release_time"_a = p.release_time,
-                  "head_on_band"_a = p.head_on_band, "weight_floor"_a = p.weight_floor,
-                  "escape_speed"_a = p.escape_speed);
+                  "hold_distance"_a = p.hold_distance, "head_on_band"_a = p.head_on_band,
+                  "weight_floor"_a = p.weight_floor, "escape_speed"_a = p.escape_speed,
+                  "aim"_a = aim_name(p.aim), "gap_clearance"_a = p.gap_clearance,
+                  "side_hysteresis"_a = p.side_hysteresis, "turn_gain"_a = p.turn_gain);
 }
 
 constexpr const char* k_params_doc = R"doc(
@@ -137,14 +162,133 @@ engage_distance : float, optional
 release_distance : float, optional
     It hands control back once nothing has been nearer than this ...
 release_time : float, optional
-    ... for this long, s.
+    ... for this long, s ...
+hold_distance : float, optional
+    ... and while no obstacle at all is nearer than this, ft (0 = no such hold).
 head_on_band : float, optional
     Bearings within +-head_on_band of the nose keep the side first chosen, rad.
 weight_floor : float, optional
     Several obstacles are weighted by 1 / max(d, weight_floor)^2, ft.
 escape_speed : float, optional
     Speed demanded for an obstacle moving toward the UAV, ft/s (0 = Table 1 always).
+aim : {"silhouette", "nearest"}, optional
+    Which point of an obstacle d and alpha describe: the silhouette edge passed (default)
+    or the nearest boundary point, as the paper reads (docs/uav.md, "What the rules see").
+gap_clearance : float, optional
+    silhouette: the clearance a gap must leave each side of the UAV to be flown through, ft.
+side_hysteresis : float, optional
+    silhouette: the other edge must be cheaper by this much turning to switch sides, rad.
+turn_gain : float, optional
+    The rules' heading change is multiplied by this (>= 1) before saturation.
 )doc";
+
+/// Result's pickle state: the scenario as JSON and every logged number, exactly.
+py::tuple run_state(const Run& r) {
+  const std::vector<uav::Sample>& s = r.result.samples;
+  py::array_t<double> samples({static_cast<py::ssize_t>(s.size()), py::ssize_t{9}});
+  auto a = samples.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto row = static_cast<py::ssize_t>(i);
+    a(row, 0) = s[i].t;
+    a(row, 1) = s[i].position.x();
+    a(row, 2) = s[i].position.y();
+    a(row, 3) = s[i].heading;
+    a(row, 4) = s[i].speed;
+    a(row, 5) = static_cast<double>(s[i].mode);
+    a(row, 6) = s[i].cross_track;
+    a(row, 7) = s[i].nearest;
+    a(row, 8) = static_cast<double>(s[i].detections);
+  }
+  py::list poses;
+  for (const std::vector<uav::ObstaclePose>& track : r.result.obstacle_poses) {
+    py::array_t<double> p({static_cast<py::ssize_t>(track.size()), py::ssize_t{3}});
+    auto b = p.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < track.size(); ++i) {
+      const auto row = static_cast<py::ssize_t>(i);
+      b(row, 0) = track[i].position.x();
+      b(row, 1) = track[i].position.y();
+      b(row, 2) = track[i].heading;
+    }
+    poses.append(p);
+  }
+  py::list episodes;
+  for (const uav::Episode& e : r.result.episodes) {
+    episodes.append(py::make_tuple(e.start, e.end, e.rejoined));
+  }
+  const uav::Metrics& m = r.result.metrics;
+  const py::tuple metrics =
+      py::make_tuple(m.collision, m.min_clearance, m.cross_track_rms, m.cross_track_max,
+                     m.path_length_ratio, m.time_to_rejoin, m.rejoined, m.arrival_time,
+                     m.time_avoiding, m.mode_switches, m.avoidances, m.duration);
+  return py::make_tuple(uav::scenario_to_json(r.spec), r.result.name, samples, poses, episodes,
+                        metrics, points_array(r.path));
+}
+
+Run run_from_state(const py::tuple& state) {
+  if (state.size() != 7) throw uav::Error("Result: not a pickled Result");
+  Run r;
+  r.spec = uav::scenario_from_json(state[0].cast<std::string>());
+  r.result.name = state[1].cast<std::string>();
+  const auto samples = state[2].cast<py::array_t<double, py::array::c_style>>();
+  const auto a = samples.unchecked<2>();
+  r.result.samples.resize(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    uav::Sample& x = r.result.samples[static_cast<std::size_t>(i)];
+    x.t = a(i, 0);
+    x.position = uav::Vec2(a(i, 1), a(i, 2));
+    x.heading = a(i, 3);
+    x.speed = a(i, 4);
+    x.mode = static_cast<uav::Mode>(static_cast<int>(a(i, 5)));
+    x.cross_track = a(i, 6);
+    x.nearest = a(i, 7);
+    x.detections = static_cast<std::size_t>(a(i, 8));
+  }
+  for (const py::handle h : state[3].cast<py::list>()) {
+    const auto p = h.cast<py::array_t<double, py::array::c_style>>();
+    const auto b = p.unchecked<2>();
+    std::vector<uav::ObstaclePose>& track = r.result.obstacle_poses.emplace_back();
+    for (py::ssize_t i = 0; i < b.shape(0); ++i) {
+      track.push_back(uav::ObstaclePose{uav::Vec2(b(i, 0), b(i, 1)), b(i, 2)});
+    }
+  }
+  for (const py::handle h : state[4].cast<py::list>()) {
+    const auto e = h.cast<py::tuple>();
+    r.result.episodes.push_back(
+        uav::Episode{e[0].cast<double>(), e[1].cast<double>(), e[2].cast<std::optional<double>>()});
+  }
+  const auto m = state[5].cast<py::tuple>();
+  uav::Metrics& metrics = r.result.metrics;
+  metrics.collision = m[0].cast<bool>();
+  metrics.min_clearance = m[1].cast<double>();
+  metrics.cross_track_rms = m[2].cast<double>();
+  metrics.cross_track_max = m[3].cast<double>();
+  metrics.path_length_ratio = m[4].cast<double>();
+  metrics.time_to_rejoin = m[5].cast<std::optional<double>>();
+  metrics.rejoined = m[6].cast<bool>();
+  metrics.arrival_time = m[7].cast<std::optional<double>>();
+  metrics.time_avoiding = m[8].cast<double>();
+  metrics.mode_switches = m[9].cast<std::size_t>();
+  metrics.avoidances = m[10].cast<std::size_t>();
+  metrics.duration = m[11].cast<double>();
+  const auto path = state[6].cast<py::array_t<double, py::array::c_style>>();
+  const auto c = path.unchecked<2>();
+  for (py::ssize_t i = 0; i < c.shape(0); ++i) r.path.emplace_back(c(i, 0), c(i, 1));
+  return r;
+}
+
+/// uav::scenario_from_json; text that is a file path gets a hint toward Scenario.load.
+uav::ScenarioSpec scenario_from_text(const std::string& text, const std::filesystem::path& base,
+                                     const std::string& source) {
+  try {
+    return uav::scenario_from_json(text, base, source);
+  } catch (const std::exception& err) {
+    if (!looks_like_path(text)) throw;
+    throw uav::Error("from_json: '" + text +
+                     "' looks like a file path; from_json takes JSON text, use "
+                     "fuzzynav.uav.Scenario.load(path) for files (" +
+                     err.what() + ")");
+  }
+}
 
 }  // namespace
 
@@ -157,8 +301,15 @@ void bind_uav(py::module_& m) {
 
   const uav::AvoiderParams defaults{};
 
+  // The classes first, so that the signatures in every docstring below name them
+  // (fuzzynav.uav.Scenario, not uav::ScenarioSpec).
+  auto decision_class = value_class<uav::AvoidanceDecision>(m, "Decision", nullptr, "fuzzynav.uav");
+  auto avoider_class = value_class<uav::Avoider>(m, "Avoider", nullptr, "fuzzynav.uav");
+  auto result_class = value_class<Run>(m, "Result", nullptr, "fuzzynav.uav");
+  auto scenario_class = value_class<uav::ScenarioSpec>(m, "Scenario", nullptr, "fuzzynav.uav");
+
   // ------------------------------------------------------------------------- Decision
-  py::class_<uav::AvoidanceDecision>(m, "Decision", R"doc(
+  decision_class.doc() = R"doc(
 What the avoider asks for. Unpacks as ``speed, heading_change = decision``.
 
 Attributes
@@ -171,8 +322,8 @@ dominant : int
     Index of the detection with the heaviest weight.
 valid : bool
     False when there was nothing to avoid or the engine gave NaN.
-)doc")
-      .def_readonly("speed", &uav::AvoidanceDecision::speed)
+)doc";
+  decision_class.def_readonly("speed", &uav::AvoidanceDecision::speed)
       .def_readonly("heading_change", &uav::AvoidanceDecision::heading_change)
       .def_readonly("dominant", &uav::AvoidanceDecision::dominant)
       .def_readonly("valid", &uav::AvoidanceDecision::valid)
@@ -187,8 +338,7 @@ valid : bool
       });
 
   // -------------------------------------------------------------------------- Avoider
-  py::class_<uav::Avoider>(m, "Avoider",
-                           (std::string(R"doc(
+  static const std::string avoider_doc = std::string(R"doc(
 The paper's fuzzy obstacle avoider, usable on its own.
 
 Parameters
@@ -196,39 +346,57 @@ Parameters
 engine : fuzzynav.Engine
     Inputs ``d`` (ft) and ``alpha`` (rad), outputs ``v`` (ft/s) and ``dtheta`` (rad),
     e.g. ``rules/uav_avoidance.json``.)doc") +
-                            k_params_doc + R"doc(
+                                         k_params_doc + R"doc(
 Examples
 --------
 >>> import fuzzynav as fz
 >>> avoider = fz.uav.Avoider.load(fz.data_path("rules", "uav_avoidance.json"))
 >>> speed, turn = avoider.command(60.0, 0.3)
-)doc")
-                               .c_str())
+)doc";
+  avoider_class.doc() = avoider_doc.c_str();
+  avoider_class
       .def(py::init([](const std::shared_ptr<fuzzy::Engine>& engine, double engage_distance,
-                       double release_distance, double release_time, double head_on_band,
-                       double weight_floor, double escape_speed) {
-             return uav::Avoider(engine,
-                                 avoider_params(engage_distance, release_distance, release_time,
-                                                head_on_band, weight_floor, escape_speed));
+                       double release_distance, double release_time, double hold_distance,
+                       double head_on_band, double weight_floor, double escape_speed,
+                       const std::string& aim, double gap_clearance, double side_hysteresis,
+                       double turn_gain) {
+             const ParamArgs args{engage_distance, release_distance, release_time, hold_distance,
+                                  head_on_band,    weight_floor,     escape_speed, aim,
+                                  gap_clearance,   side_hysteresis,  turn_gain};
+             return uav::Avoider(engine, args.params());
            }),
            "engine"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
            "release_distance"_a = defaults.release_distance,
-           "release_time"_a = defaults.release_time, "head_on_band"_a = defaults.head_on_band,
-           "weight_floor"_a = defaults.weight_floor, "escape_speed"_a = defaults.escape_speed)
+           "release_time"_a = defaults.release_time, "hold_distance"_a = defaults.hold_distance,
+           "head_on_band"_a = defaults.head_on_band, "weight_floor"_a = defaults.weight_floor,
+           "escape_speed"_a = defaults.escape_speed, "aim"_a = aim_name(defaults.aim),
+           "gap_clearance"_a = defaults.gap_clearance,
+           "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain)
       .def_static(
           "load",
           [](const std::filesystem::path& rulebase, double engage_distance, double release_distance,
-             double release_time, double head_on_band, double weight_floor, double escape_speed) {
-            return uav::Avoider::load(
-                rulebase, avoider_params(engage_distance, release_distance, release_time,
-                                         head_on_band, weight_floor, escape_speed));
+             double release_time, double hold_distance, double head_on_band, double weight_floor,
+             double escape_speed, const std::string& aim, double gap_clearance,
+             double side_hysteresis, double turn_gain) {
+            const ParamArgs args{engage_distance, release_distance, release_time, hold_distance,
+                                 head_on_band,    weight_floor,     escape_speed, aim,
+                                 gap_clearance,   side_hysteresis,  turn_gain};
+            return uav::Avoider::load(rulebase, args.params());
           },
           "rulebase"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
           "release_distance"_a = defaults.release_distance,
-          "release_time"_a = defaults.release_time, "head_on_band"_a = defaults.head_on_band,
-          "weight_floor"_a = defaults.weight_floor, "escape_speed"_a = defaults.escape_speed,
+          "release_time"_a = defaults.release_time, "hold_distance"_a = defaults.hold_distance,
+          "head_on_band"_a = defaults.head_on_band, "weight_floor"_a = defaults.weight_floor,
+          "escape_speed"_a = defaults.escape_speed, "aim"_a = aim_name(defaults.aim),
+          "gap_clearance"_a = defaults.gap_clearance,
+          "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain,
           "Loads the avoider's rulebase (JSON) at `rulebase`; the keywords as for Avoider().")
-      .def("command", &uav::Avoider::command, "d"_a, "alpha"_a, R"doc(
+      .def(
+          "command",
+          [](const uav::Avoider& a, const py::object& d, const py::object& alpha) {
+            return a.command(number(d, "command", "d"), number(alpha, "command", "alpha"));
+          },
+          "d"_a, "alpha"_a, R"doc(
 The controller's output for one reading, without state.
 
 Parameters
@@ -245,8 +413,18 @@ Decision
 )doc")
       .def(
           "command_batch",
-          [](const uav::Avoider& a, const py::array_t<double>& d,
-             const py::array_t<double>& alpha) {
+          [](const uav::Avoider& a, const py::object& d_in, const py::object& alpha_in) {
+            const py::array_t<double> d = numbers(d_in, "command_batch", "d");
+            const py::array_t<double> alpha = numbers(alpha_in, "command_batch", "alpha");
+            try {
+              py::module_::import("numpy").attr("broadcast_shapes")(d.attr("shape"),
+                                                                    alpha.attr("shape"));
+            } catch (const py::error_already_set&) {
+              throw uav::Error(
+                  "command_batch: d of shape " + py::str(d.attr("shape")).cast<std::string>() +
+                  " and alpha of shape " + py::str(alpha.attr("shape")).cast<std::string>() +
+                  " do not broadcast together");
+            }
             auto speed =
                 py::vectorize([&a](double di, double ai) { return a.command(di, ai).speed; });
             auto turn = py::vectorize(
@@ -254,7 +432,7 @@ Decision
             return py::make_tuple(speed(d, alpha), turn(d, alpha));
           },
           "d"_a, "alpha"_a, R"doc(
-`command` over arrays (broadcast together).
+`command` over arrays (broadcast together, as numpy does; FuzzyError when they do not).
 
 Returns
 -------
@@ -274,7 +452,7 @@ speed, heading_change : numpy.ndarray
       });
 
   // --------------------------------------------------------------------------- Result
-  py::class_<Run>(m, "Result", R"doc(
+  result_class.doc() = R"doc(
 A finished run: one entry per logged sample in each array.
 
 Attributes
@@ -298,8 +476,12 @@ obstacles : list of dict
 path : numpy.ndarray of shape (400, 2)
     Points of the planned path.
 scenario : Scenario
-)doc")
-      .def_property_readonly("name", [](const Run& r) { return r.result.name; })
+
+Notes
+-----
+Picklable (every logged number, exactly) and copyable.
+)doc";
+  result_class.def_property_readonly("name", [](const Run& r) { return r.result.name; })
       .def_property_readonly("scenario", [](const Run& r) { return r.spec; })
       .def_property_readonly(
           "t",
@@ -374,6 +556,7 @@ scenario : Scenario
           },
           "The run's SVG figure (the uav-sim report's).")
       .def("__len__", [](const Run& r) { return r.result.samples.size(); })
+      .def(py::pickle(&run_state, &run_from_state))
       .def("__repr__", [](const Run& r) {
         const uav::Metrics& metrics = r.result.metrics;
         return "<fuzzynav.uav.Result '" + r.result.name +
@@ -450,7 +633,7 @@ scenario : Scenario
       "kinds"_a, "count"_a, "seed"_a, "models"_a, "avoiders"_a, "rulebase"_a, "threads"_a,
       "The battery's runs as columns and its layouts (fuzzynav.uav.battery wraps this).");
 
-  py::class_<uav::ScenarioSpec>(m, "Scenario", R"doc(
+  scenario_class.doc() = R"doc(
 A UAV scenario (docs/uav-scenarios.md): vehicle, path, sensor, avoider, obstacles.
 
 Build one with `Scenario.load`, `Scenario.from_json` or `Scenario.from_dict`, then
@@ -462,7 +645,12 @@ Examples
 >>> result = fz.uav.Scenario.load(fz.data_path("uav", "scenarios", "fig9a.json")).run()
 >>> result.metrics["collision"]
 False
-)doc")
+
+Notes
+-----
+Picklable (through its JSON form, `to_json`) and copyable.
+)doc";
+  scenario_class
       .def_static("load", &uav::load_scenario, "path"_a, R"doc(
 Reads and validates the scenario file at `path` (its name defaults to the file's stem).
 
@@ -474,10 +662,11 @@ FuzzyError
       .def_static(
           "from_json",
           [](const std::string& text, const std::filesystem::path& base_dir,
-             const std::string& source) { return uav::scenario_from_json(text, base_dir, source); },
+             const std::string& source) { return scenario_from_text(text, base_dir, source); },
           "text"_a, "base_dir"_a = std::filesystem::path{}, "source"_a = "scenario",
           R"doc(
 Reads a scenario from JSON text; a relative ``rulebase`` is resolved against `base_dir`.
+Not a file name: `Scenario.load` reads files (a path given here is a FuzzyError saying so).
 )doc")
       .def_static(
           "from_dict",
@@ -515,6 +704,8 @@ Returns
 -------
 Result
 )doc")
+      .def(py::pickle([](const uav::ScenarioSpec& s) { return uav::scenario_to_json(s); },
+                      [](const std::string& text) { return uav::scenario_from_json(text); }))
       .def_readwrite("name", &uav::ScenarioSpec::name)
       .def_readwrite("description", &uav::ScenarioSpec::description)
       .def_readwrite("duration", &uav::ScenarioSpec::duration, "Maximum simulated time, s.")

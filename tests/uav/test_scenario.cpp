@@ -230,7 +230,8 @@ TEST(Scenario, MissingFileIsNamed) {
     (void)uav::load_scenario("/nonexistent/x.json");
     FAIL();
   } catch (const uav::Error& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.json: cannot open the scenario file");
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/x.json: cannot open the scenario file: No such file or directory");
   }
 }
 

@@ -489,7 +489,11 @@ ScenarioSpec load_scenario(const std::filesystem::path& path) {
     text = fuzzynav::support::read_file(path, "scenario file");
   } catch (const fuzzynav::support::FileError& e) {
     if (e.kind() == fuzzynav::support::FileError::Kind::cannot_open) {
-      throw Error(path.string() + ": cannot open the scenario file");
+      // e.what() is "path: cannot open: reason"; keep the OS's reason.
+      const std::string what = e.what();
+      const std::string::size_type reason = what.rfind(": ");
+      throw Error(path.string() + ": cannot open the scenario file" +
+                  (reason == std::string::npos ? std::string() : what.substr(reason)));
     }
     throw Error(e.what());
   }
