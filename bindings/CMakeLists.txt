@@ -27,8 +27,10 @@ set_target_properties(fuzzynav_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
 
-# The pure-Python modules, copied at build time (edits are picked up by the next build).
-set(python_sources __init__.py plot.py uav.py)
+# The pure-Python modules and the type information (PEP 561: py.typed and the stubs of the
+# extension, _core/*.pyi), copied at build time (edits are picked up by the next build).
+set(python_sources __init__.py plot.py uav.py py.typed _core/__init__.pyi _core/uav.pyi)
+file(MAKE_DIRECTORY "${package_dir}/_core")
 set(copied "")
 foreach(file IN LISTS python_sources)
   set(src "${PROJECT_SOURCE_DIR}/python/fuzzynav/${file}")

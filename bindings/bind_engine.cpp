@@ -94,6 +94,16 @@ bool is_series(const py::handle& x) {
          py::hasattr(x, "items") && !py::hasattr(x, "columns");
 }
 
+/// Positional argument `i` of a method taking at most `most` of them, None when absent.
+py::object positional(const py::args& args, std::size_t i, std::size_t most, const char* where) {
+  if (args.size() > most) {
+    throw py::type_error(std::string(where) + "() takes at most " + std::to_string(most) +
+                         " positional argument" + (most == 1 ? "" : "s") + ", got " +
+                         std::to_string(args.size()));
+  }
+  return i < args.size() ? py::object(args[i]) : py::object(py::none());
+}
+
 /// One sample: `inputs` by name (a dict, a Mapping, a pandas Series: matched by label) and/or
 /// keyword arguments, or `inputs` a sequence in input order. Every value through number().
 std::vector<double> sample_of(const fuzzy::Engine& e, const py::object& inputs,
@@ -407,16 +417,27 @@ Engine
       .def_property_readonly("rule_blocks",
                              [](const fuzzy::Engine& e) { return e.spec().rule_blocks; })
       .def_property_readonly("input_names", &input_names, "Input names in column order.")
-      .def_property_readonly("output_names", &output_names, "Output names in column order.")
-      .def(
-          "evaluate",
-          [](const fuzzy::Engine& e, const py::object& inputs, const py::kwargs& kwargs) {
-            const std::vector<double> x = sample_of(e, inputs, kwargs, "evaluate");
-            std::vector<double> y(e.output_count());
-            e.evaluate(x, y);
-            return outputs_dict(e, y);
-          },
-          "inputs"_a = py::none(), py::pos_only(), R"doc(
+      .def_property_readonly("output_names", &output_names, "Output names in column order.");
+  {
+    // The entry points taking inputs by name: `*args` (parsed here) rather than named
+    // positional-only parameters, which pybind11 2.10 refuses to see repeated in **kwargs
+    // (evaluate({"samples": 1}, inputs=2) must work). Their docstrings start with a text
+    // signature ("name(self, ...)\n--\n\n"), which inspect.signature reads.
+    py::options options;
+    options.disable_function_signatures();
+    engine
+        .def(
+            "evaluate",
+            [](const fuzzy::Engine& e, const py::args& args, const py::kwargs& kwargs) {
+              const std::vector<double> x =
+                  sample_of(e, positional(args, 0, 1, "evaluate"), kwargs, "evaluate");
+              std::vector<double> y(e.output_count());
+              e.evaluate(x, y);
+              return outputs_dict(e, y);
+            },
+            R"doc(evaluate(self, inputs=None, /, **kwargs)
+--
+
 Evaluates one sample.
 
 Parameters
@@ -440,8 +461,10 @@ FuzzyError
     For a missing, unknown or repeated input, or a value that is not a number (naming
     the input and the value).
 )doc")
-      .def("evaluate_batch", &evaluate_batch, "inputs"_a, py::pos_only(), "threads"_a = 1,
-           R"doc(
+        .def("evaluate_batch", &evaluate_batch, "inputs"_a, py::pos_only(), "threads"_a = 1,
+             R"doc(evaluate_batch(self, inputs, /, threads=1)
+--
+
 Evaluates many samples; the GIL is released during the computation.
 
 Parameters
@@ -468,17 +491,22 @@ FuzzyError
 KeyboardInterrupt
     On Ctrl-C: the rows are computed in blocks and signals are checked between them.
 )doc")
-      .def(
-          "explain",
-          [](const fuzzy::Engine& e, const py::object& inputs, std::size_t samples,
-             py::kwargs kwargs) {
-            // `samples=` is the point count unless the engine has an input of that name.
-            if (kwargs.contains("samples") && !e.input_index("samples")) {
-              samples = py::cast<std::size_t>(kwargs.attr("pop")("samples"));
-            }
-            return explain(e, sample_of(e, inputs, kwargs, "explain"), samples);
-          },
-          "inputs"_a = py::none(), "samples"_a = 101, py::pos_only(), R"doc(
+        .def(
+            "explain",
+            [](const fuzzy::Engine& e, const py::args& args, py::kwargs kwargs) {
+              const py::object count = positional(args, 1, 2, "explain");
+              std::size_t samples = 101;
+              if (!count.is_none()) samples = count.cast<std::size_t>();
+              // `samples=` is the point count unless the engine has an input of that name.
+              if (kwargs.contains("samples") && !e.input_index("samples")) {
+                samples = py::cast<std::size_t>(kwargs.attr("pop")("samples"));
+              }
+              return explain(e, sample_of(e, positional(args, 0, 2, "explain"), kwargs, "explain"),
+                             samples);
+            },
+            R"doc(explain(self, inputs=None, samples=101, /, **kwargs)
+--
+
 Evaluates one sample and reports every intermediate quantity.
 
 Parameters
@@ -498,7 +526,9 @@ dict
     ``strength``, ``activated``), ``sets`` ({output: {``activated``: list of
     {``term``, ``degree``}, ``x``: array, ``membership``: array}}) and
     ``outputs`` ({output: value}).
-)doc")
+)doc");
+  }
+  engine
       .def("membership", &membership, "variable"_a, "term"_a, "x"_a, R"doc(
 The membership of `x` in term `term` of variable `variable`.
 

@@ -179,9 +179,9 @@ inline pybind11::array_t<double> numbers(const pybind11::handle& value, std::str
 }
 
 /// Calls f(name, value) for every (name, value) pair of `named`: a dict, a Mapping, a pandas
-/// Series (its index labels), or an object with column labels (a DataFrame: `named[label]`
-/// for each label of `named.columns`). False, having called nothing, for anything else.
-/// Labels must be str; fuzzy::Error naming `where` otherwise.
+/// Series (its index labels), a pandas DataFrame (its column labels), or another object with
+/// column labels (`named[label]` for each label of `named.columns`). False, having called nothing,
+/// for anything else. Labels must be str; fuzzy::Error naming `where` otherwise.
 template <typename F>
 bool for_each_named(const pybind11::handle& named, std::string_view where, F&& f) {
   namespace py = pybind11;
@@ -196,7 +196,8 @@ bool for_each_named(const pybind11::handle& named, std::string_view where, F&& f
     return true;
   }
   if (py::isinstance<py::array>(named) || py::isinstance<py::str>(named)) return false;
-  if (py::hasattr(named, "columns") && py::hasattr(named, "__getitem__")) {
+  if (py::hasattr(named, "columns") && !py::hasattr(named, "items") &&
+      py::hasattr(named, "__getitem__")) {
     for (const py::handle label : named.attr("columns")) {
       const std::string name = key(label);
       f(name, py::object(named[label]));
@@ -205,8 +206,10 @@ bool for_each_named(const pybind11::handle& named, std::string_view where, F&& f
   }
   static const auto* mapping =
       new py::object(py::module_::import("collections.abc").attr("Mapping"));
-  const bool series =
-      py::hasattr(named, "index") && py::hasattr(named, "items") && py::hasattr(named, "dtype");
+  // A pandas Series or DataFrame: items() gives (label, value) or (label, column) pairs, in
+  // order, repeated labels included.
+  const bool series = py::hasattr(named, "index") && py::hasattr(named, "items") &&
+                      (py::hasattr(named, "dtype") || py::hasattr(named, "columns"));
   if (series || py::isinstance(named, *mapping)) {
     for (const py::handle item : named.attr("items")()) {
       const py::object label = item[py::int_(0)];
