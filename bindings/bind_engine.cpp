@@ -557,6 +557,8 @@ float or numpy.ndarray
                "): " + join_names(input_names(e)) + " -> " + join_names(output_names(e)) + ">";
       });
 
+  reduce_by_state(engine);
+
   m.attr("FORMATS") = py::make_tuple("json", "fll", "fis", "fcl");
 
   m.def(

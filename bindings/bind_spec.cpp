@@ -504,7 +504,7 @@ enabled : bool, optional
       });
 
   // ------------------------------------------------------------------------ EngineSpec
-  value_class<fuzzy::EngineSpec>(m, "EngineSpec", R"doc(
+  auto engine_spec = value_class<fuzzy::EngineSpec>(m, "EngineSpec", R"doc(
 The description of an engine: inputs, outputs and rule blocks. Plain data; build an
 `Engine` from it.
 
@@ -530,7 +530,8 @@ Examples
 ...                                "if light is bright then power is low"])])
 >>> engine = fz.Engine(spec)
 )doc",
-                                 "fuzzynav")
+                                                    "fuzzynav");
+  engine_spec
       .def(py::init([](std::string name, std::vector<fuzzy::InputVariable> inputs,
                        std::vector<fuzzy::OutputVariable> outputs,
                        std::vector<fuzzy::RuleBlock> rule_blocks, std::string description,
@@ -581,6 +582,7 @@ Examples
             << s.outputs.size() << " outputs, " << s.rule_blocks.size() << " rule blocks)";
         return out.str();
       });
+  reduce_by_state(engine_spec);
 }
 
 }  // namespace fuzzynav::python

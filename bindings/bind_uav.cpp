@@ -730,6 +730,8 @@ Result
                " model, " + std::to_string(s.obstacles.size()) + " obstacles, " +
                format_number(s.duration) + " s)>";
       });
+  reduce_by_state(result_class);
+  reduce_by_state(scenario_class);
 }
 
 }  // namespace fuzzynav::python

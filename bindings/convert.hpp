@@ -111,6 +111,19 @@ inline fuzzy::EngineSpec spec_from_json(const pybind11::object& source, const ch
   }
 }
 
+/// Lets every pickle protocol use the __getstate__/__setstate__ of py::pickle on `cls`:
+/// pybind11's support needs protocol >= 2 (0 and 1 go through copyreg's reconstructor, which
+/// terminates the interpreter). __reduce__ returns what protocol 2 does: (copyreg.__newobj__,
+/// (type,), state).
+template <typename Class>
+void reduce_by_state(Class& cls) {
+  namespace py = pybind11;
+  cls.def("__reduce__", [](const py::object& self) {
+    return py::make_tuple(py::module_::import("copyreg").attr("__newobj__"),
+                          py::make_tuple(self.get_type()), self.attr("__getstate__")());
+  });
+}
+
 /// `repr(value)` cut to a length that fits in an error message, and its type's name.
 inline std::string describe(const pybind11::handle& value) {
   namespace py = pybind11;
