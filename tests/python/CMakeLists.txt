@@ -42,6 +42,7 @@ fuzzynav_pytest(errors test_errors.py)
 fuzzynav_pytest(batch test_batch.py)
 fuzzynav_pytest(named_inputs test_named_inputs.py)
 fuzzynav_pytest(pickle test_pickle.py)
+fuzzynav_pytest(interrupt test_interrupt.py)
 fuzzynav_pytest(threads test_threads.py)
 fuzzynav_pytest(memory test_memory.py)
 fuzzynav_pytest(uav test_uav.py)
@@ -50,8 +51,9 @@ fuzzynav_pytest(plot test_plot.py)
 fuzzynav_pytest(notebook.quickstart test_notebooks.py -k quickstart)
 fuzzynav_pytest(notebook.uav_paper test_notebooks.py -k uav_paper)
 fuzzynav_pytest(pip_install test_pip_install.py)
-# The GIL-overlap test wants the cores to itself; the pip build compiles the whole library.
-set_tests_properties(python.threads PROPERTIES RUN_SERIAL TRUE)
+# The GIL-overlap and the Ctrl-C tests time themselves: the cores to themselves; the pip build
+# compiles the whole library.
+set_tests_properties(python.threads python.interrupt PROPERTIES RUN_SERIAL TRUE)
 set_tests_properties(python.pip_install PROPERTIES TIMEOUT 1800 LABELS "python;install")
 set_tests_properties(python.notebook.quickstart python.notebook.uav_paper PROPERTIES
                      TIMEOUT 900 LABELS "python;notebook")
