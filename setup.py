@@ -5,7 +5,8 @@
 uses the setuptools and pybind11 that Debian ships (python3-setuptools, python3-pybind11 or
 pybind11-dev) and needs no network. The internal support library (support/src), the engine
 (fuzzy/src), the UAV module (uav/src) and the bindings (bindings/) are compiled into
-``fuzzynav._core`` with -std=c++20 -O2; the rulebases
+``fuzzynav._core`` with -std=c++20 -O2; its type stubs (python/fuzzynav/_core/*.pyi) and
+py.typed are installed beside it; the rulebases
 (rules/) and the scenarios (uav/scenarios/) are copied into ``fuzzynav/data``.
 
 Environment: FUZZYNAV_BUILD_DIR, the setuptools build directory (default build/setuptools, so
@@ -91,6 +92,8 @@ setup(
     version=VERSION,
     packages=["fuzzynav"],
     package_dir={"": "python"},
+    # PEP 561: the marker and the stubs of the compiled fuzzynav._core (its submodule uav too).
+    package_data={"fuzzynav": ["py.typed", "_core/__init__.pyi", "_core/uav.pyi"]},
     ext_modules=[ext],
     cmdclass={"build_py": BuildPyWithData},
     options={"build": {"build_base": build_dir}, "egg_info": {"egg_base": build_dir}},

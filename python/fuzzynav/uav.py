@@ -10,7 +10,9 @@ Units are feet, seconds and radians. :class:`Scenario` reads a scenario file
 and a metrics dict, and :class:`Avoider` is the fuzzy controller on its own.
 """
 
+from os import PathLike as _PathLike
 from pathlib import Path as _Path
+from typing import Any, Sequence, Union
 
 from ._core import uav as _core_uav
 
@@ -37,7 +39,7 @@ def _scenario_dir() -> _Path:
     return _Path(__file__).resolve().parent / "data" / "uav" / "scenarios"
 
 
-def scenario_names() -> list:
+def scenario_names() -> "list[str]":
     """The names of the scenarios shipped with the package (``["field", "fig9a", ...]``)."""
     return sorted(p.stem for p in _scenario_dir().glob("*.json"))
 
@@ -61,8 +63,11 @@ def _rulebase_path() -> _Path:
     return _Path(__file__).resolve().parent / "data" / "rules" / "uav_avoidance.json"
 
 
-def battery(kinds=("static",), count=100, seed=1, models=("unicycle", "paper"),
-            avoiders=("fuzzy",), rulebase=None, threads=0, layouts=False):
+def battery(kinds: Union[str, Sequence[str]] = ("static",), count: int = 100, seed: int = 1,
+            models: Union[str, Sequence[str]] = ("unicycle", "paper"),
+            avoiders: Union[str, Sequence[str]] = ("fuzzy",),
+            rulebase: Union[str, "_PathLike[str]", None] = None, threads: int = 0,
+            layouts: bool = False) -> Any:
     """Fly random layouts with one or more avoiders, as ``uav-sim battery`` does.
 
     Parameters
@@ -99,19 +104,19 @@ def battery(kinds=("static",), count=100, seed=1, models=("unicycle", "paper"),
     fuzzynav.FuzzyError
         For an unknown kind, model or avoider, naming the ones that exist.
     """
-    def names(v):
+    def names(v: Union[str, Sequence[str]]) -> "list[str]":
         return [v] if isinstance(v, str) else list(v)
-    kinds = list(LAYOUT_KINDS) if kinds == "all" else names(kinds)
-    avoiders = ["fuzzy", "apf", "velocity-obstacle"] if avoiders == "all" else names(avoiders)
+    kind_list = list(LAYOUT_KINDS) if kinds == "all" else names(kinds)
+    avoider_list = ["fuzzy", "apf", "velocity-obstacle"] if avoiders == "all" else names(avoiders)
     columns, flown = _core_uav.battery(
-        kinds, int(count), int(seed), names(models), avoiders,
+        kind_list, int(count), int(seed), names(models), avoider_list,
         str(rulebase) if rulebase is not None else str(_rulebase_path()), int(threads))
     try:
-        import pandas as pd
+        import pandas as pd  # type: ignore[import]
     except ImportError:  # pragma: no cover - pandas is a Debian package the tests install
         import numpy as np
-        table = np.rec.fromarrays([np.asarray(v) for v in columns.values()],
-                                  names=list(columns.keys()))
+        table: Any = np.rec.fromarrays([np.asarray(v) for v in columns.values()],
+                                       formats=None, names=list(columns.keys()))
     else:
         table = pd.DataFrame(columns)
     return (table, flown) if layouts else table

@@ -12,6 +12,9 @@ import sys, pathlib
 import fuzzynav
 where = pathlib.Path(fuzzynav.__file__).resolve()
 assert str(where).startswith(sys.prefix), (where, sys.prefix)
+# PEP 561: the marker and the stubs of the extension are installed beside it.
+for typed in ("py.typed", "_core/__init__.pyi", "_core/uav.pyi"):
+    assert (where.parent / typed).is_file(), typed
 t = fuzzynav.Engine.load(fuzzynav.data_path("rules", "tipper.json"))
 print(repr(t.evaluate(service=3, food=8)["tip"]))
 r = fuzzynav.uav.Scenario.load(fuzzynav.uav.scenario_path("fig9a")).run()
