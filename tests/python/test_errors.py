@@ -104,3 +104,35 @@ def test_error_during_run_is_fuzzy_error():
     s.rulebase = "/nonexistent/rules.json"
     with pytest.raises(fz.FuzzyError, match=r"/nonexistent/rules\.json"):
         s.run()
+
+
+def test_from_json_given_a_path_says_to_use_load(tmp_path):
+    hint = r"looks like a file path; from_json takes JSON text.*use fuzzynav\.Engine\.load\(path\)"
+    with pytest.raises(fz.FuzzyError, match=r"^from_json: 'rules/x\.json' " + hint):
+        fz.Engine.from_json("rules/x.json")
+    with pytest.raises(fz.FuzzyError, match=r"^from_json: 'rules/x\.json' " + hint):
+        fz.EngineSpec.from_json("rules/x.json")
+    # The JSON error stays in the message; a file name without extension counts too.
+    with pytest.raises(fz.FuzzyError, match=r"looks like a file path.*\(1:1: malformed JSON"):
+        fz.Engine.from_json("rules/x.json")
+    plain = tmp_path / "tipper"
+    plain.write_text("{}")
+    with pytest.raises(fz.FuzzyError, match=r"^from_json: '.*tipper' looks like a file path"):
+        fz.Engine.from_json(str(plain))
+    with pytest.raises(fz.FuzzyError, match=r"from_json: got the path .*use fuzzynav\.Engine\.load"):
+        fz.Engine.from_json(tmp_path / "x.json")
+    with pytest.raises(fz.FuzzyError, match=r"looks like a file path.*Scenario\.load\(path\)"):
+        fz.uav.Scenario.from_json("uav/scenarios/fig9a.json")
+    # JSON text that is broken is not taken for a path.
+    with pytest.raises(fz.FuzzyError) as info:
+        fz.Engine.from_json('{"name": ')
+    assert "file path" not in str(info.value)
+
+
+def test_missing_scenario_file_gives_the_os_reason(tmp_path):
+    missing = tmp_path / "nope.json"
+    with pytest.raises(fz.FuzzyError, match=r"^" + str(missing).replace(".", r"\.") +
+                       r": cannot open the scenario file: No such file or directory$"):
+        fz.uav.Scenario.load(missing)
+    with pytest.raises(fz.FuzzyError, match=r"nope\.json: cannot open: No such file or directory$"):
+        fz.Engine.load(missing)

@@ -173,3 +173,42 @@ def test_run_with_custom_avoider(fig9a, fig9a_result):
     mamdani = fz.uav.Avoider.load(RULES_DIR / "uav_avoidance_mamdani.json")
     other = fig9a.run(avoider=mamdani)
     assert len(other) != len(fig9a_result) or not np.array_equal(other.x, fig9a_result.x)
+
+
+def test_avoider_takes_every_avoider_param():
+    """The keywords are uav::AvoiderParams' fields; their defaults are the C++ defaults, which
+    a scenario without an "avoider" block gets too."""
+    defaults = fz.uav.Avoider.load(RULES_DIR / "uav_avoidance.json").params
+    assert set(defaults) == {"engage_distance", "release_distance", "release_time",
+                             "hold_distance", "head_on_band", "weight_floor", "escape_speed",
+                             "aim", "gap_clearance", "side_hysteresis", "turn_gain"}
+    data = fz.uav.Scenario.load(fz.uav.scenario_path("fig9a")).to_dict()
+    data.pop("avoider", None)
+    assert fz.uav.Scenario.from_dict(data, base_dir=RULES_DIR).avoider_params == defaults
+    given = dict(engage_distance=110.0, release_distance=130.0, release_time=0.5,
+                 hold_distance=20.0, head_on_band=0.05, weight_floor=2.0, escape_speed=50.0,
+                 aim="nearest", gap_clearance=30.0, side_hysteresis=0.2, turn_gain=1.5)
+    avoider = fz.uav.Avoider.load(RULES_DIR / "uav_avoidance.json", **given)
+    assert avoider.params == given
+    engine = fz.Engine.load(RULES_DIR / "uav_avoidance.json")
+    assert fz.uav.Avoider(engine, **given).params == given
+    # turn_gain scales the rules' heading change: command() is the raw controller output.
+    assert avoider.command(60.0, 0.3).heading_change == engine.evaluate(d=60.0, alpha=0.3)["dtheta"]
+    with pytest.raises(fz.FuzzyError, match=r"unknown aim 'edge' \(aims: nearest, silhouette\)"):
+        fz.uav.Avoider(engine, aim="edge")
+    with pytest.raises(fz.FuzzyError, match="turn_gain"):
+        fz.uav.Avoider(engine, turn_gain=0.5)
+    with pytest.raises(fz.FuzzyError, match="hold_distance"):
+        fz.uav.Avoider(engine, hold_distance=-1.0)
+
+
+def test_avoider_params_change_the_flight():
+    """The same scenario flown with aim='nearest' (the paper's reading) and a lower turn gain
+    differs from the default flight; the flown params are the avoider's."""
+    s = fz.uav.Scenario.load(fz.uav.scenario_path("fig9a"))
+    default = s.run()
+    other = fz.uav.Avoider.load(RULES_DIR / "uav_avoidance.json", aim="nearest", turn_gain=1.0)
+    flown = s.run(avoider=other)
+    assert flown.scenario.avoider_params["aim"] == "nearest"
+    assert flown.scenario.avoider_params["turn_gain"] == 1.0
+    assert len(flown) != len(default) or not np.array_equal(flown.x, default.x)
