@@ -137,6 +137,13 @@ inline std::string describe(const pybind11::handle& value) {
 /// '3' (str)" (an empty name: "the inputs").
 inline double number(const pybind11::handle& value, std::string_view where, std::string_view name) {
   namespace py = pybind11;
+  // The usual cases first: a float (numpy.float64 is one) or an int.
+  if (PyFloat_Check(value.ptr())) return PyFloat_AS_DOUBLE(value.ptr());
+  if (PyLong_CheckExact(value.ptr())) {
+    const double v = PyLong_AsDouble(value.ptr());
+    if (v != -1.0 || !PyErr_Occurred()) return v;
+    PyErr_Clear();  // too large for a double: reported below
+  }
   if (!value.is_none() && !py::isinstance<py::str>(value) && !py::isinstance<py::bytes>(value)) {
     bool scalar = true;
     if (py::hasattr(value, "ndim")) {
