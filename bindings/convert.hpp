@@ -24,16 +24,21 @@ namespace fuzzynav::python {
 /// Numbers in reprs as the C++ side prints them.
 using fuzzy::format_number;
 
-/// Applies `f` to every element of `x` (a Python number or anything numpy converts to a float64
-/// array): a float for a number, otherwise a new array of x's shape.
+inline pybind11::array_t<double> numbers(const pybind11::handle& value, std::string_view where,
+                                         std::string_view name);
+
+/// Applies `f` to every element of `x` (a Python number or an array of numbers, as numbers()
+/// takes them: text is an error, not parsed): a float for a number, otherwise a new array of
+/// x's shape.
 template <typename F>
 pybind11::object map_array(const pybind11::object& x, F&& f) {
   namespace py = pybind11;
   if (py::isinstance<py::float_>(x) || py::isinstance<py::int_>(x)) {
     return py::float_(f(x.cast<double>()));
   }
-  const auto in = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
-  if (!in) throw fuzzy::Error("expected a number or an array of numbers");
+  const auto in = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+      numbers(x, "membership", "x"));
+  if (!in) throw fuzzy::Error("membership: expected a number or an array of numbers");
   std::vector<py::ssize_t> shape(in.shape(), in.shape() + in.ndim());
   py::array_t<double> out(shape);
   const double* src = in.data();

@@ -223,3 +223,14 @@ def test_samples_keyword_still_counts_points_when_no_input_has_that_name(tipper)
     assert len(tipper.explain({"service": 3, "food": 8}, 11)["sets"]["tip"]["x"]) == 11
     assert len(tipper.explain({"service": 3, "food": 8}, samples=21)["sets"]["tip"]["x"]) == 21
     assert len(tipper.explain(service=3, food=8, samples=31)["sets"]["tip"]["x"]) == 31
+
+
+def test_membership_takes_numbers_only(tipper):
+    """Text is not parsed into numbers (numpy would read "3" as 3.0)."""
+    with pytest.raises(fz.FuzzyError, match=r"^membership: input 'x' must be numbers, got '3'"):
+        tipper.membership("service", "good", "3")
+    with pytest.raises(fz.FuzzyError, match=r"^membership: input 'x' must be numbers"):
+        fz.Term("t", "triangle", [0, 5, 10]).membership(np.array(["3"]))
+    with pytest.raises(fz.FuzzyError, match=r"^membership: input 'x' must be a number, got None"):
+        fz.membership(tipper.inputs[0].terms[1], [1.0, None])
+    assert tipper.membership("service", "good", np.array([5, 10])).tolist() == [1.0, 0.0]
