@@ -3,6 +3,8 @@
 // Each gets a located uav::Error in bounded time, or a scenario that
 // validates and round-trips.
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -143,8 +145,8 @@ TEST(HostileScenario, EveryNumberReplacedByHugeSubnormalOrOverflowing) {
 }
 
 TEST(HostileScenario, AFileBeyond64MiBOrADeviceIsRefused) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "fuzzynav-hostile-scenario";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fuzzynav-hostile-scenario-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path big = dir / "big.json";
   { std::ofstream(big) << "{}"; }
@@ -206,7 +208,8 @@ TEST(HostileScenario, LimitMessagesNameTheFieldAndTheValueOnce) {
 
 TEST(HostileScenario, ADirectoryIsNamedAsOne) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "fuzzynav-hostile-scenario-dir.json";
+      std::filesystem::temp_directory_path() /
+      ("fuzzynav-hostile-scenario-dir-" + std::to_string(::getpid()) + ".json");
   std::filesystem::create_directories(dir);
   EXPECT_EQ(error_of([&] { (void)uav::load_scenario(dir); }),
             dir.string() + ": cannot read: is a directory");

@@ -3,6 +3,8 @@
 // results. The expected limits and positions are written out from the
 // documented numbers, not read from the code.
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -725,8 +727,8 @@ TEST(HostileNumbers, ATsukamotoSigmoidWithoutSlopeIsALocatedError) {
 // Files
 
 TEST(HostileFiles, AFileBeyond64MiBIsRefusedWithoutReadingItAll) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "fuzzynav-hostile-rulebase";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fuzzynav-hostile-rulebase-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path big = dir / "big.json";
   { std::ofstream(big) << "{}"; }

@@ -1,6 +1,8 @@
 // The scenario loader: a shipped file read field by field, the JSON round trip, and bad files
 // rejected with the source name, the JSON pointer and the value.
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -236,7 +238,8 @@ TEST(Scenario, MissingFileIsNamed) {
 }
 
 TEST(Scenario, NameDefaultsToTheFileStem) {
-  const auto dir = std::filesystem::temp_directory_path() / "fuzzynav_scenario_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fuzzynav_scenario_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "stem_name.json";
   std::ofstream(file) << replaced(k_valid, "\"name\": \"t\",", "");
