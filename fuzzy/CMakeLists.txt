@@ -14,6 +14,7 @@ add_library(fuzzynav_fuzzy
   src/rule.cpp
   src/rule_parser.cpp
   src/suggest.cpp
+  src/surface.cpp
   src/term.cpp
   src/variable.cpp
 )

@@ -9,5 +9,6 @@
 #include <fuzzy/json.hpp>
 #include <fuzzy/norm.hpp>
 #include <fuzzy/rule.hpp>
+#include <fuzzy/surface.hpp>
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
