@@ -9,7 +9,9 @@ add_library(fuzzynav_fuzzy
   src/function.cpp
   src/hedge.cpp
   src/interop_common.cpp
-  src/json.cpp
+  src/json_document.cpp
+  src/json_read.cpp
+  src/json_write.cpp
   src/norm.cpp
   src/rule.cpp
   src/rule_parser.cpp
