@@ -2,6 +2,10 @@ add_library(fuzzynav_fuzzy
   src/aggregate.cpp
   src/defuzzify.cpp
   src/engine.cpp
+  src/engine_batch.cpp
+  src/engine_compile.cpp
+  src/engine_evaluate.cpp
+  src/engine_explain.cpp
   src/engine_spec.cpp
   src/fcl.cpp
   src/fis.cpp
@@ -12,6 +16,7 @@ add_library(fuzzynav_fuzzy
   src/json_document.cpp
   src/json_read.cpp
   src/json_write.cpp
+  src/named_inputs.cpp
   src/norm.cpp
   src/rule.cpp
   src/rule_parser.cpp

@@ -152,6 +152,20 @@ struct Engine::Impl {
 
 namespace detail {
 
+/// Scratch that Engine::evaluate and each batch thread keep on the stack; an engine
+/// that needs more uses `thread_scratch`.
+inline constexpr std::size_t k_stack_scratch = 32 * 1024;
+/// The deepest antecedent the stack machine evaluates (deeper rules do not compile).
+inline constexpr std::size_t k_max_stack = 256;
+
+/// Fills `im` from `im.spec` (engine_compile.cpp): validates and resolves the spec,
+/// compiles terms and rules, sizes the scratch. @throws Error (located) when invalid.
+void compile(Engine::Impl& im);
+
+/// The calling thread's scratch buffer, at least `bytes` + 64 bytes long (grown on
+/// demand, kept for the thread's later calls), for engines too large for the stack.
+std::byte* thread_scratch(std::size_t bytes);
+
 /// Evaluates `inputs` into `outputs` using scratch `s`; the activations of
 /// each output stay in `s` for explain().
 /// `previous` (may be null) holds the outputs of the caller's previous

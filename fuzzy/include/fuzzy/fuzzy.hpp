@@ -7,6 +7,7 @@
 #include <fuzzy/hedge.hpp>
 #include <fuzzy/interop.hpp>
 #include <fuzzy/json.hpp>
+#include <fuzzy/named_inputs.hpp>
 #include <fuzzy/norm.hpp>
 #include <fuzzy/rule.hpp>
 #include <fuzzy/surface.hpp>
