@@ -354,7 +354,7 @@ TEST(Engine, BatchEqualsScalarAtAnyThreadCount) {
     EXPECT_EQ(three(i, 0), scalar);
   }
   Eigen::MatrixXd bad(3, 2);
-  EXPECT_THROW(e.evaluate_batch(bad, 1), fuzzy::Error);
+  EXPECT_THROW((void)e.evaluate_batch(bad, 1), fuzzy::Error);
 }
 
 TEST(Engine, ExplainReportsMembershipsStrengthsAndSets) {
@@ -395,7 +395,7 @@ TEST(Engine, WrongSizesGiveNaNNotACrash) {
   std::vector<double> out(1, 0.0);
   e.evaluate(std::span<const double>(), out);
   EXPECT_TRUE(std::isnan(out[0]));
-  EXPECT_THROW(e.evaluate(std::vector<double>{1.0, 2.0}), fuzzy::Error);
+  EXPECT_THROW((void)e.evaluate(std::vector<double>{1.0, 2.0}), fuzzy::Error);
 }
 
 TEST(Engine, SameTermFromBlocksWithDifferentImplicationsIsExact) {

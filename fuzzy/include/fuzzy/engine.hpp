@@ -68,14 +68,14 @@ class Engine {
   Engine& operator=(Engine&&) noexcept;
 
   /// The spec this engine was compiled from.
-  const EngineSpec& spec() const noexcept;
-  std::size_t input_count() const noexcept;
-  std::size_t output_count() const noexcept;
+  [[nodiscard]] const EngineSpec& spec() const noexcept;
+  [[nodiscard]] std::size_t input_count() const noexcept;
+  [[nodiscard]] std::size_t output_count() const noexcept;
   /// Index of the input/output called `name`, or nothing.
-  std::optional<std::size_t> input_index(std::string_view name) const noexcept;
-  std::optional<std::size_t> output_index(std::string_view name) const noexcept;
+  [[nodiscard]] std::optional<std::size_t> input_index(std::string_view name) const noexcept;
+  [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;
   /// "Mamdani", "Larsen", "Takagi-Sugeno", "Tsukamoto" or "hybrid".
-  const std::string& type() const noexcept;
+  [[nodiscard]] const std::string& type() const noexcept;
 
   /// Evaluates one sample. `inputs.size()` must be `input_count()` and
   /// `outputs.size()` `output_count()` (otherwise the outputs are set to NaN).
@@ -90,7 +90,7 @@ class Engine {
   void evaluate(std::span<const double> inputs, std::span<const double> previous,
                 std::span<double> outputs) const noexcept;
   /// Convenience: returns the outputs (allocates the returned vector).
-  std::vector<double> evaluate(std::span<const double> inputs) const;
+  [[nodiscard]] std::vector<double> evaluate(std::span<const double> inputs) const;
 
   /// Evaluates every row of `inputs` (n x input_count) into the rows of
   /// `outputs` (n x output_count), splitting the rows among `threads`
@@ -98,15 +98,17 @@ class Engine {
   void evaluate_batch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
                       Eigen::Ref<Eigen::MatrixXd> outputs, unsigned threads = 1) const;
   /// Convenience: allocates and returns the n x output_count result.
-  Eigen::MatrixXd evaluate_batch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
-                                 unsigned threads = 1) const;
+  [[nodiscard]] Eigen::MatrixXd evaluate_batch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                                               unsigned threads = 1) const;
 
   /// Evaluates one sample and reports every intermediate quantity.
   /// `samples` is the number of points of each aggregated set reported.
-  Explanation explain(std::span<const double> inputs, std::size_t samples = 101) const;
+  [[nodiscard]] Explanation explain(std::span<const double> inputs,
+                                    std::size_t samples = 101) const;
 
   /// The membership of `x` in term `term` of input `input` (compiled form).
-  double input_membership(std::size_t input, std::size_t term, double x) const noexcept;
+  [[nodiscard]] double input_membership(std::size_t input, std::size_t term,
+                                        double x) const noexcept;
 
   struct Impl;
 

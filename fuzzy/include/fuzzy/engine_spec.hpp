@@ -25,8 +25,9 @@ enum class Compatibility {
 };
 
 /// `"exact"` or `"fuzzylite"`.
-std::string_view to_string(Compatibility c) noexcept;
-std::optional<Compatibility> compatibility_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::string_view to_string(Compatibility c) noexcept;
+[[nodiscard]] std::optional<Compatibility> compatibility_from_string(
+    std::string_view name) noexcept;
 
 /// The description of a fuzzy engine: plain, copyable, comparable data that
 /// a user builds in C++ or loads from a file. `Engine` is compiled from it.
@@ -51,6 +52,6 @@ void validate(const EngineSpec& spec);
 
 /// Which classic engine a spec amounts to, for summaries.
 /// "Mamdani", "Larsen", "Takagi-Sugeno", "Tsukamoto", "hybrid" or "unknown".
-std::string infer_type(const EngineSpec& spec);
+[[nodiscard]] std::string infer_type(const EngineSpec& spec);
 
 }  // namespace fuzzy

@@ -18,12 +18,12 @@ enum class Hedge {
 };
 
 /// Every hedge, in declaration order.
-std::span<const Hedge> all_hedges() noexcept;
+[[nodiscard]] std::span<const Hedge> all_hedges() noexcept;
 /// The rule-language keyword of a hedge (`"not"`, `"very"`, ...).
-std::string_view to_string(Hedge hedge) noexcept;
+[[nodiscard]] std::string_view to_string(Hedge hedge) noexcept;
 /// The hedge called `name`, or nothing.
-std::optional<Hedge> hedge_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::optional<Hedge> hedge_from_string(std::string_view name) noexcept;
 /// The hedged degree. NaN stays NaN (except `any`, which is 1).
-double apply(Hedge hedge, double x) noexcept;
+[[nodiscard]] double apply(Hedge hedge, double x) noexcept;
 
 }  // namespace fuzzy

@@ -18,12 +18,12 @@ enum class Format {
 };
 
 /// `"json"`, `"fll"`, `"fis"` or `"fcl"`.
-std::string_view to_string(Format format) noexcept;
+[[nodiscard]] std::string_view to_string(Format format) noexcept;
 /// The format called `name` (lower case, as `to_string`), or nothing.
-std::optional<Format> format_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::optional<Format> format_from_string(std::string_view name) noexcept;
 /// The format of a file from its extension (`.json`, `.fll`, `.fis`, `.fcl`,
 /// any case), or nothing.
-std::optional<Format> format_from_path(const std::filesystem::path& path) noexcept;
+[[nodiscard]] std::optional<Format> format_from_path(const std::filesystem::path& path) noexcept;
 
 /// How foreign files are read.
 struct ImportOptions {
@@ -39,42 +39,44 @@ struct ImportOptions {
 /// FllExporter writes, and the obsolete `accumulation`/`lock-valid` keys).
 /// The result is validated. `source` names the text in messages.
 /// @throws Error "source:line: message 'offending text'".
-EngineSpec from_fll(std::string_view text, std::string_view source = "<fll>",
-                    const ImportOptions& options = {});
+[[nodiscard]] EngineSpec from_fll(std::string_view text, std::string_view source = "<fll>",
+                                  const ImportOptions& options = {});
 /// Writes a spec as FLL. Rule tables are written as the rules they stand for.
 /// `from_fll(to_fll(s))` equals `s` for specs read from FLL (docs/interop.md
 /// lists what FLL cannot hold).
-std::string to_fll(const EngineSpec& spec);
+[[nodiscard]] std::string to_fll(const EngineSpec& spec);
 
 /// Reads a MATLAB FIS file (`[System]`, `[Input*]`, `[Output*]`, `[Rules]` in
 /// the index form; mamdani and sugeno). @throws Error as `from_fll`.
-EngineSpec from_fis(std::string_view text, std::string_view source = "<fis>",
-                    const ImportOptions& options = {});
+[[nodiscard]] EngineSpec from_fis(std::string_view text, std::string_view source = "<fis>",
+                                  const ImportOptions& options = {});
 /// Writes a spec as a FIS file. @throws Error naming what FIS cannot express
 /// (several rule blocks with different operators, hedges other than `not`,
 /// nested or mixed and/or antecedents, shapes MATLAB lacks).
-std::string to_fis(const EngineSpec& spec);
+[[nodiscard]] std::string to_fis(const EngineSpec& spec);
 
 /// Reads an IEC 61131-7 FCL function block (VAR_INPUT, VAR_OUTPUT, FUZZIFY,
 /// DEFUZZIFY, RULEBLOCK; fuzzylite's extensions for shapes and norms).
 /// @throws Error as `from_fll`.
-EngineSpec from_fcl(std::string_view text, std::string_view source = "<fcl>",
-                    const ImportOptions& options = {});
+[[nodiscard]] EngineSpec from_fcl(std::string_view text, std::string_view source = "<fcl>",
+                                  const ImportOptions& options = {});
 /// Writes a spec as FCL (fuzzylite's dialect). @throws Error naming what FCL
 /// cannot express.
-std::string to_fcl(const EngineSpec& spec);
+[[nodiscard]] std::string to_fcl(const EngineSpec& spec);
 
 /// Reads `text` in `format` (JSON ignores `options`).
-EngineSpec parse(std::string_view text, Format format, std::string_view source = "<input>",
-                 const ImportOptions& options = {});
+[[nodiscard]] EngineSpec parse(std::string_view text, Format format,
+                               std::string_view source = "<input>",
+                               const ImportOptions& options = {});
 /// Writes `spec` in `format`.
-std::string write(const EngineSpec& spec, Format format);
+[[nodiscard]] std::string write(const EngineSpec& spec, Format format);
 
 /// Reads a rulebase file; the format comes from the extension unless given.
 /// @throws Error starting with the path on any problem (unknown extension,
 ///         unreadable file, or a located parse error).
-EngineSpec load(const std::filesystem::path& path, std::optional<Format> format = std::nullopt,
-                const ImportOptions& options = {});
+[[nodiscard]] EngineSpec load(const std::filesystem::path& path,
+                              std::optional<Format> format = std::nullopt,
+                              const ImportOptions& options = {});
 /// Writes a rulebase file atomically (a temporary file in the same directory,
 /// renamed over `path`): on error nothing is left half-written. The format
 /// comes from the extension unless given.

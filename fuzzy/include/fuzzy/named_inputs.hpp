@@ -20,7 +20,9 @@ class NamedInputs {
   /// @throws Error "unknown input 'n' (inputs: a, b)" or "input 'n' given more than once".
   std::size_t claim(std::string_view name);
   /// Whether input `index` has been claimed.
-  bool given(std::size_t index) const noexcept { return index < given_.size() && given_[index]; }
+  [[nodiscard]] bool given(std::size_t index) const noexcept {
+    return index < given_.size() && given_[index];
+  }
   /// @throws Error "missing input 'a'" or "missing inputs 'a', 'b'" when an input has
   /// not been claimed.
   void require_all() const;

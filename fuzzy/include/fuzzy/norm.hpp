@@ -31,22 +31,22 @@ enum class SNorm {
 };
 
 /// Every t-norm, in declaration order.
-std::span<const TNorm> all_tnorms() noexcept;
+[[nodiscard]] std::span<const TNorm> all_tnorms() noexcept;
 /// Every s-norm, in declaration order.
-std::span<const SNorm> all_snorms() noexcept;
+[[nodiscard]] std::span<const SNorm> all_snorms() noexcept;
 
 /// The rulebase name of a t-norm, kebab-case (`"algebraic-product"`).
-std::string_view to_string(TNorm norm) noexcept;
+[[nodiscard]] std::string_view to_string(TNorm norm) noexcept;
 /// The rulebase name of an s-norm, kebab-case (`"bounded-sum"`).
-std::string_view to_string(SNorm norm) noexcept;
+[[nodiscard]] std::string_view to_string(SNorm norm) noexcept;
 /// The t-norm called `name`, or nothing.
-std::optional<TNorm> tnorm_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::optional<TNorm> tnorm_from_string(std::string_view name) noexcept;
 /// The s-norm called `name`, or nothing.
-std::optional<SNorm> snorm_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::optional<SNorm> snorm_from_string(std::string_view name) noexcept;
 
 /// T(a, b) for a, b in [0, 1]. Total and noexcept; NaN in gives NaN or a value in [0, 1].
-double apply(TNorm norm, double a, double b) noexcept;
+[[nodiscard]] double apply(TNorm norm, double a, double b) noexcept;
 /// S(a, b) for a, b in [0, 1]. `unbounded_sum` may exceed 1 by design.
-double apply(SNorm norm, double a, double b) noexcept;
+[[nodiscard]] double apply(SNorm norm, double a, double b) noexcept;
 
 }  // namespace fuzzy

@@ -52,12 +52,6 @@ struct ParsedRule {
   double weight = 1.0;
 };
 
-/// The syntax error of a rule, with its place in the rule text.
-struct RuleSyntaxError {
-  SourcePos pos;
-  std::string message;
-};
-
 /// Parses the rule language (syntax only; names are resolved by `validate`):
 ///
 ///     rule        := "if" expression "then" consequent ("and" consequent)* ["with" number]
@@ -71,7 +65,7 @@ struct RuleSyntaxError {
 /// lower case. Identifiers are `[A-Za-z_][A-Za-z0-9_.]*`. Parenthesis
 /// nesting is limited to `k_max_rule_depth`.
 /// @throws Error with the message "line:column: what" on a syntax error.
-ParsedRule parse_rule(std::string_view text);
+[[nodiscard]] ParsedRule parse_rule(std::string_view text);
 
 /// Maximum parenthesis nesting accepted by `parse_rule`.
 inline constexpr std::size_t k_max_rule_depth = 64;
@@ -93,11 +87,13 @@ struct Activation {
   friend bool operator==(const Activation&, const Activation&) = default;
 };
 
-std::string_view to_string(Activation::Kind kind) noexcept;
-std::optional<Activation::Kind> activation_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::string_view to_string(Activation::Kind kind) noexcept;
+[[nodiscard]] std::optional<Activation::Kind> activation_from_string(
+    std::string_view name) noexcept;
 /// `"<"`, `"<="`, `"=="`, `"!="`, `">="`, `">"`.
-std::string_view to_string(Activation::Comparison c) noexcept;
-std::optional<Activation::Comparison> comparison_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::string_view to_string(Activation::Comparison c) noexcept;
+[[nodiscard]] std::optional<Activation::Comparison> comparison_from_string(
+    std::string_view name) noexcept;
 
 /// A 2-D grid of consequents: cell (r, c) is the rule
 /// `if <rows> is <row_terms[r]> and <columns> is <column_terms[c]> then <output> is <cells[r][c]>`.
@@ -113,7 +109,7 @@ struct RuleTable {
 
   friend bool operator==(const RuleTable&, const RuleTable&) = default;
   /// The rules this table stands for, row by row, in the rule language.
-  std::vector<std::string> to_rules() const;
+  [[nodiscard]] std::vector<std::string> to_rules() const;
 };
 
 /// A block of rules sharing their operators.

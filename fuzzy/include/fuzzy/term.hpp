@@ -11,7 +11,7 @@ namespace fuzzy {
 
 /// The shortest text that reads back as the same double: "5", "0.25", "1e+300", "nan",
 /// "inf", "-inf". Every message and writer of the library prints numbers with it.
-std::string format_number(double value);
+[[nodiscard]] std::string format_number(double value);
 
 /// The membership function shapes. Parameters follow fuzzylite's order.
 ///
@@ -63,23 +63,23 @@ enum class Shape {
 };
 
 /// Every shape, in declaration order.
-std::span<const Shape> all_shapes() noexcept;
+[[nodiscard]] std::span<const Shape> all_shapes() noexcept;
 /// The rulebase name of a shape, kebab-case (`"gaussian-product"`).
-std::string_view to_string(Shape shape) noexcept;
+[[nodiscard]] std::string_view to_string(Shape shape) noexcept;
 /// The shape called `name`, or nothing.
-std::optional<Shape> shape_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::optional<Shape> shape_from_string(std::string_view name) noexcept;
 
 /// True for shapes whose membership is piecewise linear in x (triangle,
 /// trapezoid, rectangle, ramp, binary, discrete, constant): the exact defuzzifiers
 /// apply to them.
-bool is_piecewise_linear(Shape shape) noexcept;
+[[nodiscard]] bool is_piecewise_linear(Shape shape) noexcept;
 /// True for shapes that are monotonic in x and can be inverted, as Tsukamoto
 /// needs (ramp, sigmoid, s-shape, z-shape, concave).
-bool is_monotonic(Shape shape) noexcept;
+[[nodiscard]] bool is_monotonic(Shape shape) noexcept;
 /// True for the shapes a weighted defuzzifier reads as a value (constant,
 /// linear, function): Takagi-Sugeno consequents. A `function` consequent is
 /// evaluated with x = the activation degree, as fuzzylite does.
-bool is_takagi_sugeno(Shape shape) noexcept;
+[[nodiscard]] bool is_takagi_sugeno(Shape shape) noexcept;
 
 /// A named membership function: a shape, its parameters and a height
 /// (the membership is scaled by `height`, in (0, 1]).
@@ -106,18 +106,18 @@ struct Term {
 /// number of input variables (the `linear` shape needs input_count + 1
 /// coefficients). Returns a message without location ("triangle needs
 /// a <= b <= c, got [5, 2, 7]"), or nothing when the parameters are valid.
-std::optional<std::string> check_params(Shape shape, std::span<const double> params,
-                                        std::size_t input_count = 0);
+[[nodiscard]] std::optional<std::string> check_params(Shape shape, std::span<const double> params,
+                                                      std::size_t input_count = 0);
 
 /// The membership of `x` in `term`, in [0, term.height]. Convenience for
 /// plotting and tests; the engine uses a compiled form. `inputs` are the
 /// input values a `linear` term reads. NaN in gives NaN. A `function` term
 /// may only read `x` here (its variables need an engine).
-double membership(const Term& term, double x, std::span<const double> inputs = {});
+[[nodiscard]] double membership(const Term& term, double x, std::span<const double> inputs = {});
 
 /// Checks the formula of a `function` term: `variables` are the names it may
 /// read besides `x`. Returns a message "column N: what 'text'", or nothing.
-std::optional<std::string> check_expression(std::string_view expression,
-                                            std::span<const std::string> variables);
+[[nodiscard]] std::optional<std::string> check_expression(std::string_view expression,
+                                                          std::span<const std::string> variables);
 
 }  // namespace fuzzy

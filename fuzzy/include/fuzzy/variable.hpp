@@ -25,14 +25,14 @@ enum class Defuzzifier {
 };
 
 /// Every defuzzifier, in declaration order.
-std::span<const Defuzzifier> all_defuzzifiers() noexcept;
+[[nodiscard]] std::span<const Defuzzifier> all_defuzzifiers() noexcept;
 /// The rulebase name of a defuzzifier, kebab-case (`"weighted-average"`).
-std::string_view to_string(Defuzzifier d) noexcept;
+[[nodiscard]] std::string_view to_string(Defuzzifier d) noexcept;
 /// The defuzzifier called `name`, or nothing.
-std::optional<Defuzzifier> defuzzifier_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::optional<Defuzzifier> defuzzifier_from_string(std::string_view name) noexcept;
 /// True for centroid, bisector and the three maximum methods (they integrate
 /// or search the aggregated set over the output range).
-bool is_integral(Defuzzifier d) noexcept;
+[[nodiscard]] bool is_integral(Defuzzifier d) noexcept;
 
 /// How a weighted defuzzifier reads a term's value z for an activation w.
 enum class WeightedType {
@@ -40,8 +40,8 @@ enum class WeightedType {
   takagi_sugeno,  ///< z = the term's value (constant or linear in the inputs)
   tsukamoto,      ///< z = the x where the monotonic term equals w
 };
-std::string_view to_string(WeightedType t) noexcept;
-std::optional<WeightedType> weighted_type_from_string(std::string_view name) noexcept;
+[[nodiscard]] std::string_view to_string(WeightedType t) noexcept;
+[[nodiscard]] std::optional<WeightedType> weighted_type_from_string(std::string_view name) noexcept;
 
 /// An input: a name, a range [min, max] and its terms.
 /// Class invariant (checked by `validate`): min < max, finite; unique term names.
@@ -81,8 +81,11 @@ struct OutputVariable {
   WeightedType weighted_type = WeightedType::automatic;
   /// The value when no rule fires (NaN when not declared).
   double default_value = std::numeric_limits<double>::quiet_NaN();
-  /// When no rule fires, keep the previous value (only meaningful for stateful
-  /// users; the immutable Engine reports `default_value`. Kept for interop.)
+  /// fuzzylite's lock-previous: when no rule activates this output, it keeps its
+  /// previous value (when that is not NaN) instead of taking `default_value`. The
+  /// Engine stays immutable, so the caller keeps the state and passes it to
+  /// `Engine::evaluate(inputs, previous, outputs)` (as `fuzzy eval --csv` does, row
+  /// after row); the other evaluations have no previous value and report `default_value`.
   bool lock_previous = false;
   std::vector<Term> terms;
 
