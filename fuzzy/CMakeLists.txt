@@ -2,6 +2,10 @@ add_library(fuzzynav_fuzzy
   src/aggregate.cpp
   src/defuzzify.cpp
   src/engine.cpp
+  src/engine_batch.cpp
+  src/engine_compile.cpp
+  src/engine_evaluate.cpp
+  src/engine_explain.cpp
   src/engine_spec.cpp
   src/fcl.cpp
   src/fis.cpp
@@ -9,11 +13,15 @@ add_library(fuzzynav_fuzzy
   src/function.cpp
   src/hedge.cpp
   src/interop_common.cpp
-  src/json.cpp
+  src/json_document.cpp
+  src/json_read.cpp
+  src/json_write.cpp
+  src/named_inputs.cpp
   src/norm.cpp
   src/rule.cpp
   src/rule_parser.cpp
   src/suggest.cpp
+  src/surface.cpp
   src/term.cpp
   src/variable.cpp
 )
