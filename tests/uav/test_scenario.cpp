@@ -10,6 +10,7 @@
 #include <variant>
 
 #include <uav/scenario.hpp>
+#include <uav/simulation.hpp>
 
 namespace {
 

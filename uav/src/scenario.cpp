@@ -2,6 +2,7 @@
 
 #include <fuzzy/term.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
@@ -10,13 +11,194 @@
 #include <sstream>
 #include <string>
 #include <unordered_set>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 #include <support/file.hpp>
 #include <support/json_location.hpp>
+#include <uav/error.hpp>
 
 namespace uav {
+namespace {
+
+// ---- validation ----------------------------------------------------------------------
+
+[[noreturn]] void bad(const std::string& pointer, std::string_view what, double value) {
+  std::ostringstream os;
+  os << pointer << ": " << what << ", got " << value;
+  throw Error(os.str());
+}
+
+void positive(const std::string& pointer, double value) {
+  if (!(std::isfinite(value) && value > 0.0)) bad(pointer, "must be positive and finite", value);
+}
+
+/// Rethrows a component's validation error with the scenario's JSON pointer in front.
+template <class F>
+void located(std::string_view pointer, F&& check) {
+  try {
+    check();
+  } catch (const Error& e) {
+    throw Error(std::string(pointer) + ": " + e.what());
+  }
+}
+
+constexpr double k_max_coordinate = 1e9;  // ft
+constexpr double k_max_speed = 1e5;       // ft/s
+constexpr double k_max_size = 1e7;        // ft
+constexpr std::size_t k_max_obstacles = 1000;
+constexpr std::size_t k_max_vertices = 1000;
+constexpr double k_max_steps = 1e6;
+constexpr double k_max_logged = 2e7;
+
+void coordinate(const std::string& pointer, const Vec2& p) {
+  if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= k_max_coordinate)) {
+    std::ostringstream os;
+    os << pointer << ": coordinates must be finite and at most 1e9 ft, got [" << p.x() << ", "
+       << p.y() << "]";
+    throw Error(os.str());
+  }
+}
+
+/// Magnitude limits beyond the obstacle's own validation (which checks finiteness and shape).
+void validate_obstacle(const ObstacleSpec& o, const std::string& where) {
+  uav::validate(o, where);
+  coordinate(where + "/position", o.position);
+  if (const auto* c = std::get_if<CircleShape>(&o.shape); c && c->radius > k_max_size) {
+    bad(where + "/shape/radius", "must be at most 1e7 ft", c->radius);
+  }
+  if (const auto* poly = std::get_if<PolygonShape>(&o.shape)) {
+    if (poly->vertices.size() > k_max_vertices) {
+      bad(where + "/shape/vertices", "at most 1000 vertices",
+          static_cast<double>(poly->vertices.size()));
+    }
+    for (std::size_t v = 0; v < poly->vertices.size(); ++v) {
+      if (poly->vertices[v].cwiseAbs().maxCoeff() > k_max_size) {
+        bad(where + "/shape/vertices/" + std::to_string(v), "must be within 1e7 ft of the origin",
+            poly->vertices[v].cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  const double speed = motion_speed(o.motion);
+  if (!(speed <= k_max_speed)) bad(where + "/motion/speed", "must be at most 1e5 ft/s", speed);
+  if (const auto* w = std::get_if<WaypointMotion>(&o.motion)) {
+    for (std::size_t i = 0; i < w->waypoints.size(); ++i) {
+      coordinate(where + "/motion/waypoints/" + std::to_string(i), w->waypoints[i]);
+    }
+  }
+}
+
+}  // namespace
+
+const char* to_string(VehicleModel model) noexcept {
+  return model == VehicleModel::paper ? "paper" : "unicycle";
+}
+
+const char* to_string(AvoiderKind kind) noexcept {
+  switch (kind) {
+    case AvoiderKind::fuzzy:
+      return "fuzzy";
+    case AvoiderKind::potential_field:
+      return "apf";
+    case AvoiderKind::velocity_obstacle:
+      return "velocity-obstacle";
+  }
+  return "fuzzy";
+}
+
+void ScenarioSpec::validate() const {
+  located("/vehicle", [&] { autopilot.validate(); });
+  coordinate("/start/position", start_position);
+  if (!std::isfinite(start_heading)) bad("/start/heading", "must be finite", start_heading);
+  if (!(std::isfinite(start_speed) && start_speed >= 0.0 && start_speed <= k_max_speed)) {
+    bad("/start/speed", "must be in [0, 1e5] ft/s", start_speed);
+  }
+  if (model == VehicleModel::paper && start_position.norm() > 0.0) {
+    // The paper's model is polar about the departure point: it starts there.
+    std::ostringstream os;
+    os << "/start/position: the paper model starts at its departure point, the origin; this "
+          "start is ["
+       << start_position.x() << ", " << start_position.y() << "]";
+    throw Error(os.str());
+  }
+  located("/path", [&] { (void)Path::from_spec(path); });
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    coordinate("/path/points/" + std::to_string(i), path.points[i]);
+  }
+  if (path.speed > k_max_speed) bad("/path/speed", "must be at most 1e5 ft/s", path.speed);
+  if (path.kind == PathKind::arc && path.radius > k_max_coordinate) {
+    bad("/path/radius", "must be at most 1e9 ft", path.radius);
+  }
+  located("/tracker", [&] { tracker.validate(); });
+  if (tracker.limits.speed_max > k_max_speed) {
+    bad("/tracker/speed_max", "must be at most 1e5 ft/s", tracker.limits.speed_max);
+  }
+  uav::validate(sensor, "/sensor");
+  avoider.validate("/avoider");
+  if (avoider_kind == AvoiderKind::potential_field) {
+    potential_field.validate("/avoider/potential_field");
+  }
+  if (avoider_kind == AvoiderKind::velocity_obstacle) {
+    velocity_obstacle.validate("/avoider/velocity_obstacle");
+  }
+  if (obstacles.size() > k_max_obstacles) {
+    bad("/obstacles", "at most 1000 obstacles", static_cast<double>(obstacles.size()));
+  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const std::string where = "/obstacles/" + std::to_string(i);
+    validate_obstacle(obstacles[i], where);
+  }
+  positive("/duration", duration);
+  if (!(std::isfinite(step) && step > 0.0 && step <= 1.0)) bad("/step", "must be in (0, 1]", step);
+  const double steps = duration / step;
+  if (steps > k_max_steps) {
+    // The one out of the ordinary is at fault: a duration that the default step would
+    // sample in at most 1e6 steps leaves the step (such as 1e-300).
+    if (duration / ScenarioSpec{}.step <= k_max_steps) {
+      bad("/step", "gives more than 1e6 steps over the duration", step);
+    }
+    bad("/duration", "gives more than 1e6 steps of the step", duration);
+  }
+  if (steps * (1.0 + static_cast<double>(obstacles.size())) > k_max_logged) {
+    bad("/duration",
+        "steps x (1 + obstacles) must be at most 2e7 (the log's size); shorten the run or "
+        "lengthen the step, got",
+        steps * (1.0 + static_cast<double>(obstacles.size())));
+  }
+  if (!(std::isfinite(safety_radius) && safety_radius >= 0.0 &&
+        safety_radius <= k_max_coordinate)) {
+    bad("/safety_radius", "must be in [0, 1e9] ft", safety_radius);
+  }
+  // Collisions are checked at the samples: the UAV must not cover more than the safety
+  // radius (at least 1 ft) between two of them.
+  const double hop = step * tracker.limits.speed_max;
+  if (hop > std::max(safety_radius, 1.0)) {
+    std::ostringstream os;
+    os << "/step: the UAV can fly step x tracker speed_max = " << hop
+       << " ft between samples, more than the safety radius (or 1 ft): an obstacle could be "
+          "crossed unseen; got "
+       << step;
+    throw Error(os.str());
+  }
+  positive("/rejoin_tolerance", rejoin_tolerance);
+  positive("/arrival_radius", arrival_radius);
+  // The UAV must start clear of every obstacle, by the safety radius.
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle o(obstacles[i]);
+    const double gap = o.signed_distance(start_position);
+    if (gap < safety_radius) {
+      std::ostringstream os;
+      os << "/obstacles/" << i << ": the UAV starts " << (gap < 0.0 ? "inside" : "within")
+         << " this obstacle's safety radius (distance " << gap << " ft, safety radius "
+         << safety_radius << " ft)";
+      throw Error(os.str());
+    }
+  }
+}
+
+// ---- reading -------------------------------------------------------------------------
+
 namespace {
 
 using Json = nlohmann::ordered_json;

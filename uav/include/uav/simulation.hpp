@@ -15,47 +15,12 @@
 #include <uav/obstacle.hpp>
 #include <uav/path.hpp>
 #include <uav/potential_field.hpp>
+#include <uav/scenario.hpp>
 #include <uav/sensor.hpp>
 #include <uav/tracker.hpp>
 #include <uav/velocity_obstacle.hpp>
 
 namespace uav {
-
-/// Which vehicle model a scenario flies.
-enum class VehicleModel { paper, unicycle };
-
-/// Which avoidance policy a scenario flies (its "avoider"/"kind").
-enum class AvoiderKind : std::uint8_t { fuzzy, potential_field, velocity_obstacle };
-/// "fuzzy", "apf", "velocity-obstacle" (the AvoidancePolicy::kind() of each).
-[[nodiscard]] const char* to_string(AvoiderKind kind) noexcept;
-
-/// Everything a scenario file describes (docs/uav-scenarios.md).
-struct ScenarioSpec {
-  std::string name;
-  std::string description;
-  VehicleModel model = VehicleModel::unicycle;
-  Autopilot autopilot{};
-  Vec2 start_position = Vec2::Zero();
-  double start_heading = 0.0;  ///< rad (paper model at the origin: its polar angle)
-  double start_speed = 0.0;    ///< ft/s
-  PathSpec path{};
-  TrackerParams tracker{};  ///< hold_time is set to `step` by the simulation
-  SensorSpec sensor{};
-  AvoiderParams avoider{};  ///< the hand-over (every kind) and the fuzzy avoider's settings
-  AvoiderKind avoider_kind = AvoiderKind::fuzzy;
-  PotentialFieldParams potential_field{};      ///< used when avoider_kind is potential_field
-  VelocityObstacleParams velocity_obstacle{};  ///< used when avoider_kind is velocity_obstacle
-  std::string rulebase;  ///< path of the avoider's rulebase (resolved by the loader)
-  std::vector<ObstacleSpec> obstacles;
-  double duration = 60.0;         ///< s, > 0: the run stops here at the latest
-  double step = 0.02;             ///< s, in (0, 1]
-  double safety_radius = 10.0;    ///< ft, >= 0: the clearance the run must keep
-  double rejoin_tolerance = 5.0;  ///< ft, > 0: |cross-track| counted as back on the path
-  double arrival_radius = 10.0;   ///< ft, > 0: within this of the path's end counts as arrived
-  std::uint64_t seed = 1;         ///< seeds the sensor noise
-  /// Throws uav::Error naming the field (as a JSON pointer) and the value.
-  void validate() const;
-};
 
 /// One logged instant.
 struct Sample {
@@ -149,18 +114,23 @@ class Simulation {
   [[nodiscard]] Command guard(const State& s, const Command& u,
                               std::span<const Detection> detections) const;
 
+  /// Tag of the constructor that takes a spec which has passed ScenarioSpec::validate.
+  struct Validated {};
+  /// The one every public constructor ends in: `spec` validated, `policy` the run's policy
+  /// (nullptr: make_policy(spec)).
+  Simulation(Validated tag, ScenarioSpec spec, std::unique_ptr<AvoidancePolicy> policy);
+
   ScenarioSpec spec_;
   Path path_;
   Tracker tracker_;
   std::unique_ptr<AvoidancePolicy> policy_;
+  std::vector<Obstacle> obstacles_;  ///< at their initial poses; run() flies copies
+  Sensor sensor_;                    ///< seeded with spec.seed; run() senses with a copy
 };
 
 /// Whether a run passes `uav-sim --check`: no collision, the clearance kept (at least the
 /// safety radius), arrived, and rejoined after every avoidance that did not end in arrival.
 [[nodiscard]] bool passed(const ScenarioSpec& spec, const Metrics& metrics) noexcept;
-
-/// "paper", "unicycle".
-[[nodiscard]] const char* to_string(VehicleModel model) noexcept;
 
 /// The metrics of `samples` (and the episodes) for a scenario; used by run() and by tests.
 [[nodiscard]] Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
