@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <variant>
@@ -241,6 +242,29 @@ TEST(Scenario, NameDefaultsToTheFileStem) {
   const auto file = dir / "stem_name.json";
   std::ofstream(file) << replaced(k_valid, "\"name\": \"t\",", "");
   EXPECT_EQ(uav::load_scenario(file).name, "stem_name");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Scenario, SaveThenLoadGivesTheSpecBack) {
+  const auto dir = std::filesystem::temp_directory_path() / "fuzzynav_scenario_save_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const uav::ScenarioSpec s = uav::load_scenario(k_scenarios / "fig9c.json");
+  const auto file = dir / "saved.json";
+  uav::save_scenario(s, file);
+  // The same text as scenario_to_json, and the same spec read back (the name is kept: the
+  // file has one).
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, uav::scenario_to_json(s));
+  EXPECT_EQ(uav::scenario_to_json(uav::load_scenario(file)), uav::scenario_to_json(s));
+  // A directory in the way: nothing written, the message starts with the path.
+  try {
+    uav::save_scenario(s, dir);
+    FAIL();
+  } catch (const uav::Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(dir.string() + ": cannot write", 0), 0u) << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

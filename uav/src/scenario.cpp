@@ -680,6 +680,15 @@ ScenarioSpec load_scenario(const std::filesystem::path& path) {
   return s;
 }
 
+void save_scenario(const ScenarioSpec& spec, const std::filesystem::path& path) {
+  const std::string text = scenario_to_json(spec);  // before touching the disk
+  try {
+    fuzzynav::support::write_file(path, text);
+  } catch (const fuzzynav::support::FileError& e) {
+    throw Error(e.what());
+  }
+}
+
 namespace {
 
 Json point_json(const Vec2& p) { return Json::array({p.x(), p.y()}); }

@@ -285,8 +285,7 @@ int battery_main(int argc, char** argv) {
         if (!r.passed) {
           uav::ScenarioSpec spec = specs[k % specs.size()];
           uav::set_avoider(spec, r.avoider);
-          write_text(out / "failures" / (spec.name + "-" + r.avoider + ".json"),
-                     uav::scenario_to_json(spec));
+          uav::save_scenario(spec, out / "failures" / (spec.name + "-" + r.avoider + ".json"));
         }
       }
       write_text(out / "battery.csv", csv.str());

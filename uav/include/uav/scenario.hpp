@@ -65,10 +65,17 @@ struct ScenarioSpec {
 [[nodiscard]] ScenarioSpec scenario_from_json(std::string_view text,
                                               const std::filesystem::path& base_dir = {},
                                               std::string_view source = "scenario");
-/// Reads and validates the scenario file at `path` (name defaults to the file's stem).
-[[nodiscard]] ScenarioSpec load_scenario(const std::filesystem::path& path);
 /// Writes a spec back as JSON, with the rulebase path as resolved: read it back with an empty
 /// base_dir, and scenario_from_json(scenario_to_json(s)) gives s again.
 [[nodiscard]] std::string scenario_to_json(const ScenarioSpec& spec);
+
+/// Reads and validates the scenario file at `path` (name defaults to the file's stem); the
+/// file counterpart of scenario_from_json, as fuzzy::load is of fuzzy::from_json.
+[[nodiscard]] ScenarioSpec load_scenario(const std::filesystem::path& path);
+/// Writes scenario_to_json(spec) to `path` atomically (a temporary file in the same directory,
+/// flushed and renamed over `path`; "-" is the standard output), as fuzzy::save does: on error
+/// nothing is left half-written. load_scenario(path) then gives `spec` back (the name from the
+/// file, the rulebase path as resolved). @throws uav::Error starting with the path.
+void save_scenario(const ScenarioSpec& spec, const std::filesystem::path& path);
 
 }  // namespace uav
