@@ -199,3 +199,22 @@ TEST(PathTrace, EvenlySpacedTimesFromStartToEnd) {
   EXPECT_EQ(points[2], uav::Vec2(100, 0));
   EXPECT_EQ(line.trace(1).size(), 2u);  // at least both ends
 }
+
+TEST(PathOutline, LegsByTheirEndsArcsBy64PointsPerPi) {
+  // A polyline: its waypoints, each once (a leg's end is the next leg's start).
+  const std::vector<uav::Vec2> w = {{0, 0}, {100, 0}, {100, 50}, {-20, 50}};
+  EXPECT_EQ(uav::Path::polyline(w, 10.0).outline(), w);
+  // A half circle of radius 10 about the origin from angle 0, counter-clockwise: 64 pieces,
+  // 65 points, point j at angle j pi / 64.
+  const std::vector<uav::Vec2> half = uav::Path::arc({0, 0}, 10.0, 0.0, k_pi, 5.0).outline();
+  ASSERT_EQ(half.size(), 65u);
+  for (std::size_t j = 0; j < half.size(); ++j) {
+    const double a = k_pi * static_cast<double>(j) / 64.0;
+    EXPECT_NEAR(half[j].x(), 10.0 * std::cos(a), 1e-12) << j;
+    EXPECT_NEAR(half[j].y(), 10.0 * std::sin(a), 1e-12) << j;
+  }
+  // A short clockwise arc still gets both ends (at least 2 pieces).
+  const std::vector<uav::Vec2> tiny = uav::Path::arc({0, 0}, 10.0, 0.0, -0.01, 5.0).outline();
+  ASSERT_EQ(tiny.size(), 3u);
+  EXPECT_NEAR(tiny.back().y(), 10.0 * std::sin(-0.01), 1e-12);
+}

@@ -165,6 +165,28 @@ std::vector<Vec2> Path::trace(std::size_t count) const {
   return out;
 }
 
+std::vector<Vec2> Path::outline() const {
+  std::vector<Vec2> pts;
+  auto push = [&pts](const Vec2& p) {
+    if (pts.empty() || (pts.back() - p).norm() > 1e-9 * (1.0 + p.norm())) pts.push_back(p);
+  };
+  for (const detail::PathSegment& seg : segments_) {
+    if (!seg.is_arc) {
+      push(seg.start);
+      push(seg.start + seg.direction * seg.length);
+      continue;
+    }
+    const double sweep = seg.radius > 0.0 ? seg.length / seg.radius : 0.0;
+    const double pieces = std::clamp(std::ceil(64.0 * sweep / std::numbers::pi), 2.0, 20000.0);
+    const auto n = static_cast<int>(std::isfinite(pieces) ? pieces : 2.0);
+    for (int j = 0; j <= n; ++j) {
+      const double a = seg.start_angle + seg.turn * sweep * j / n;
+      push(seg.centre + seg.radius * Vec2(std::cos(a), std::sin(a)));
+    }
+  }
+  return pts;
+}
+
 PathSample Path::sample(double t) const noexcept {
   PathSample out;
   if (!(t >= 0.0)) {  // also NaN

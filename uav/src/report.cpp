@@ -227,29 +227,6 @@ double boundary_distance(const ShapeSpec& shape, const ObstaclePose& pose, const
   return best;
 }
 
-// Vertices of the planned path: polyline legs by their end points, arcs by ~64 points per pi.
-std::vector<Vec2> path_points(const Path& path) {
-  std::vector<Vec2> pts;
-  auto push = [&pts](const Vec2& p) {
-    if (pts.empty() || (pts.back() - p).norm() > 1e-9 * (1.0 + p.norm())) pts.push_back(p);
-  };
-  for (const detail::PathSegment& seg : path.segments()) {
-    if (!seg.is_arc) {
-      push(seg.start);
-      push(seg.start + seg.direction * seg.length);
-      continue;
-    }
-    const double sweep = seg.radius > 0.0 ? seg.length / seg.radius : 0.0;
-    const double pieces = std::clamp(std::ceil(64.0 * sweep / k_pi), 2.0, 20000.0);
-    const auto n = static_cast<int>(finite_or(pieces, 2.0));
-    for (int j = 0; j <= n; ++j) {
-      const double a = seg.start_angle + seg.turn * sweep * j / n;
-      push(seg.centre + seg.radius * Vec2(std::cos(a), std::sin(a)));
-    }
-  }
-  return pts;
-}
-
 // `k` indices spread evenly over [0, n - 1] (n >= 1, k >= 1), both ends included for k >= 2.
 std::vector<std::size_t> spread(std::size_t n, std::size_t k) {
   std::vector<std::size_t> idx;
@@ -461,7 +438,7 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
 
   // ---- what is drawn, and its bounding box
   Box box;
-  const std::vector<Vec2> planned = path_points(path);
+  const std::vector<Vec2> planned = path.outline();
   for (const Vec2& p : planned) box.add(p);
   for (const Sample& s : samples) box.add(s.position);
 

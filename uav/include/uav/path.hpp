@@ -46,7 +46,7 @@ struct PathProjection {
 };
 
 namespace detail {
-/// One piece of a path: a straight leg or a circular arc.
+/// One piece of a path: a straight leg or a circular arc. Internal: Path's representation.
 struct PathSegment {
   bool is_arc = false;
   Vec2 start = Vec2::Zero();       ///< line: start point
@@ -82,6 +82,10 @@ class Path {
   [[nodiscard]] PathSample sample(double t) const noexcept;
   /// `count` (>= 2) positions X*(t) at evenly spaced times from 0 to duration(), for drawing.
   [[nodiscard]] std::vector<Vec2> trace(std::size_t count) const;
+  /// The geometric path as a polyline, for drawing: every leg by its end points, arcs by
+  /// about 64 points per pi rad (at least 2, at most 20000 per arc); points closer than
+  /// 1e-9 (1 + |p|) ft to the previous one are dropped.
+  [[nodiscard]] std::vector<Vec2> outline() const;
   /// Nearest point of the geometric path to `p` (first piece wins ties).
   [[nodiscard]] PathProjection project(const Vec2& p) const noexcept;
   /// Total duration length() / speed(), s.
@@ -93,14 +97,10 @@ class Path {
   /// Start and end points.
   [[nodiscard]] Vec2 start() const noexcept;
   [[nodiscard]] Vec2 end() const noexcept;
-  /// The pieces (one per polyline leg; one for a line or an arc).
-  [[nodiscard]] const std::vector<detail::PathSegment>& segments() const noexcept {
-    return segments_;
-  }
 
  private:
   Path(std::vector<detail::PathSegment> segments, double speed);
-  std::vector<detail::PathSegment> segments_;
+  std::vector<detail::PathSegment> segments_;  ///< one per polyline leg; one for a line or an arc
   double speed_ = 1.0;
   double length_ = 0.0;
 };
