@@ -7,7 +7,10 @@ add_library(fuzzynav_uav
   src/obstacle.cpp
   src/path.cpp
   src/potential_field.cpp
-  src/report.cpp
+  src/report_export.cpp
+  src/report_figure.cpp
+  src/report_html.cpp
+  src/report_text.cpp
   src/scenario.cpp
   src/sensor.cpp
   src/simulation.cpp

@@ -1,106 +1,34 @@
-// Run figures (SVG), trajectory CSV, metrics JSON and the HTML index page.
+// The run figure (SVG): render_run_svg plans a Figure (what is drawn, the axis limits, the
+// layout, legend and caption) and draws it piece by piece.
 #include <uav/report.hpp>
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <locale>
 #include <numbers>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <variant>
 #include <vector>
 
-#include <support/text.hpp>
-#include <uav/error.hpp>
+#include "report_text.hpp"
 
 namespace uav {
 namespace {
 
+using detail::escape;
+using detail::readable;
+using detail::to_chars_string;
+using detail::utf8_length;
+
 constexpr double k_pi = std::numbers::pi;
 constexpr double k_inf = std::numeric_limits<double>::infinity();
 
-// ---- text ------------------------------------------------------------------------------
-
-// `s` with invalid UTF-8 bytes replaced by '?' and control characters (which XML 1.0 forbids)
-// by spaces.
-std::string sanitize_utf8(std::string_view s) {
-  std::string out;
-  out.reserve(s.size());
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c < 0x80) {
-      out += (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f ? ' ' : s[i];
-      ++i;
-      continue;
-    }
-    std::size_t len = 0;
-    unsigned min = 0;
-    if ((c & 0xe0) == 0xc0) {
-      len = 2;
-      min = 0x80;
-    } else if ((c & 0xf0) == 0xe0) {
-      len = 3;
-      min = 0x800;
-    } else if ((c & 0xf8) == 0xf0) {
-      len = 4;
-      min = 0x10000;
-    }
-    bool ok = len > 0 && i + len <= s.size();
-    unsigned cp = len == 2 ? (c & 0x1fu) : len == 3 ? (c & 0x0fu) : (c & 0x07u);
-    for (std::size_t k = 1; ok && k < len; ++k) {
-      const auto cc = static_cast<unsigned char>(s[i + k]);
-      ok = (cc & 0xc0) == 0x80;
-      cp = (cp << 6) | (cc & 0x3fu);
-    }
-    ok = ok && cp >= min && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) && cp != 0xfffe &&
-         cp != 0xffff;
-    if (ok) {
-      out.append(s.substr(i, len));
-      i += len;
-    } else {
-      out += '?';
-      ++i;
-    }
-  }
-  return out;
-}
-
-// Escaped for XML/HTML text and attribute values (after sanitize_utf8).
-std::string escape(std::string_view raw) {
-  return fuzzynav::support::xml_escape(sanitize_utf8(raw));
-}
-
-// Percent-encoding of a relative URL: everything but unreserved characters and '/'.
-std::string url_encode(std::string_view s) {
-  constexpr std::string_view hex = "0123456789ABCDEF";
-  std::string out;
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if ((u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || (u >= '0' && u <= '9') || c == '-' ||
-        c == '.' || c == '_' || c == '~' || c == '/') {
-      out += c;
-    } else {
-      out += '%';
-      out += hex[u >> 4];
-      out += hex[u & 0x0f];
-    }
-  }
-  return out;
-}
-
-// Number of code points (for text width estimates).
-std::size_t utf8_length(std::string_view s) {
-  return static_cast<std::size_t>(std::count_if(
-      s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xc0) != 0x80; }));
-}
+// ---- text and numbers ------------------------------------------------------------------
 
 // Greedy word wrap to lines of at most `width` code points; at most `max_lines` lines, the
 // last one ending in an ellipsis when text was dropped.
@@ -134,21 +62,6 @@ std::vector<std::string> wrap(std::string_view text, std::size_t width, std::siz
   return lines;
 }
 
-// ---- numbers ---------------------------------------------------------------------------
-
-std::string to_chars_string(double v, std::chars_format fmt, int precision) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, fmt, precision);
-  return std::string(buf.data(), r.ptr);
-}
-
-// Shortest representation that reads back to the same double (finite `v`).
-std::string shortest(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), r.ptr);
-}
-
 // A drawing coordinate (px): finite, clamped, two decimals, no trailing zeros, no "-0".
 std::string px(double v) {
   if (!std::isfinite(v)) v = 0.0;
@@ -159,16 +72,6 @@ std::string px(double v) {
     if (!s.empty() && s.back() == '.') s.pop_back();
   }
   if (s == "-0") s = "0";
-  return s;
-}
-
-// A number for people to read: fixed `decimals`, "n/a" when not finite.
-std::string readable(double v, int decimals = 2) {
-  if (!std::isfinite(v)) return "n/a";
-  if (std::abs(v) >= 1e9) return to_chars_string(v, std::chars_format::general, 4);
-  std::string s = to_chars_string(v, std::chars_format::fixed, decimals);
-  if (s.find_first_not_of("-0.") == std::string::npos) s = decimals > 0 ? "0." : "0";
-  if (s == "0.") s += std::string(static_cast<std::size_t>(decimals), '0');
   return s;
 }
 
@@ -428,25 +331,134 @@ std::vector<std::string> caption_lines(const ScenarioSpec& spec, const Result& r
   return lines;
 }
 
-}  // namespace
+// The run figure, planned by the constructor (what is drawn, the axis limits, the layout,
+// legend and caption) and then drawn piece by piece by svg(). Internal plain data: the members
+// are read by the draw_ functions, set only while planning.
+struct Figure {
+  Figure(const ScenarioSpec& spec_in, const Path& path_in, const Result& result_in,
+         const FigureOptions& options_in);
+  [[nodiscard]] std::string svg() const;
 
-std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Result& result,
-                           const FigureOptions& options) {
-  const auto& samples = result.samples;
-  const std::size_t n_obstacles = spec.obstacles.size();
-  const double safety = std::max(0.0, finite_or(spec.safety_radius, 0.0));
+  struct Placed {
+    std::size_t entry;
+    double x;
+    std::size_t row;
+  };
 
-  // ---- what is drawn, and its bounding box
-  Box box;
-  const std::vector<Vec2> planned = path.outline();
-  for (const Vec2& p : planned) box.add(p);
-  for (const Sample& s : samples) box.add(s.position);
+  // What is drawn besides the track, and the data's bounding box.
+  void gather();
+  [[nodiscard]] Box extent() const;
+  // Axis limits (ft) from the bounding box, then the page layout (px), the legend and caption.
+  void set_limits(const Box& box);
+  void lay_out();
+  void build_legend();
+  void place_legend();
 
-  std::vector<std::vector<ObstaclePose>> poses(n_obstacles);
-  std::vector<bool> moving(n_obstacles, false);
+  void draw_header(std::ostringstream& o) const;
+  void draw_titles(std::ostringstream& o) const;
+  void draw_grid(std::ostringstream& o) const;
+  void draw_sensor_footprints(std::ostringstream& o) const;
+  void draw_safety_outlines(std::ostringstream& o) const;
+  void draw_outline(std::ostringstream& o, std::size_t i, const ObstaclePose& pose, const char* cls,
+                    double fill_opacity, double stroke_opacity,
+                    const char* stroke = k_obstacle_edge) const;
+  void draw_obstacles(std::ostringstream& o) const;
+  void draw_closest_approaches(std::ostringstream& o) const;
+  void draw_planned_path(std::ostringstream& o) const;
+  void draw_track(std::ostringstream& o) const;
+  void draw_markers(std::ostringstream& o) const;
+  void draw_axes(std::ostringstream& o) const;
+  void draw_legend(std::ostringstream& o) const;
+  void draw_caption(std::ostringstream& o) const;
+
+  const ScenarioSpec& spec;
+  const Path& path;
+  const Result& result;
+  const FigureOptions& options;
+  const std::vector<Sample>& samples;
+  const std::size_t n_obstacles;
+  const double safety;
+
+  // gather()
+  std::vector<Vec2> planned;
+  std::vector<std::vector<ObstaclePose>> poses;
+  std::vector<bool> moving;
+  double range = 0.0;
+  double fov = 0.0;
+  bool full_disc = false;
+  std::vector<std::size_t> footprints;
+  // set_limits()
+  double xspan = 2.0, yspan = 2.0, xmin = -1.0, xmax = 1.0, ymin = -1.0, ymax = 1.0;
+  // lay_out()
+  double width = 900.0, height = 0.0, left = 72.0, top = 0.0, bottom = 0.0;
+  double plot_w = 0.0, plot_h = 0.0, scale = 1.0, xstep = 1.0, ystep = 1.0;
+  std::vector<double> xticks, yticks;
+  std::string title;
+  std::vector<std::string> desc;
+  Frame f;
+  std::vector<LegendEntry> legend;
+  std::vector<Placed> placed;
+  std::size_t rows = 1;
+  double legend_w = 0.0, legend_top = 0.0, legend_h = 0.0, legend_left = 0.0;
+  std::vector<std::string> caption;
+  double caption_top = 0.0;
+};
+
+Figure::Figure(const ScenarioSpec& spec_in, const Path& path_in, const Result& result_in,
+               const FigureOptions& options_in)
+    : spec(spec_in),
+      path(path_in),
+      result(result_in),
+      options(options_in),
+      samples(result_in.samples),
+      n_obstacles(spec_in.obstacles.size()),
+      safety(std::max(0.0, finite_or(spec_in.safety_radius, 0.0))) {
+  gather();
+  set_limits(extent());
+  lay_out();
+}
+
+std::string Figure::svg() const {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  draw_header(o);
+  draw_titles(o);
+  draw_grid(o);
+  o << "<g clip-path=\"url(#plot-area)\">\n";
+  draw_sensor_footprints(o);
+  draw_safety_outlines(o);
+  draw_obstacles(o);
+  draw_closest_approaches(o);
+  draw_planned_path(o);
+  draw_track(o);
+  draw_markers(o);
+  o << "</g>\n";
+  draw_axes(o);
+  draw_legend(o);
+  draw_caption(o);
+  o << "</svg>\n";
+  return o.str();
+}
+
+void Figure::gather() {
+  planned = path.outline();
+  poses.assign(n_obstacles, {});
+  moving.assign(n_obstacles, false);
   for (std::size_t i = 0; i < n_obstacles; ++i) {
     poses[i] = poses_of(spec, result, i);
     moving[i] = moves(poses[i]);
+  }
+  range = finite_or(spec.sensor.range, 0.0);
+  fov = std::clamp(finite_or(spec.sensor.field_of_view, 0.0), 0.0, 2.0 * k_pi);
+  full_disc = fov >= 2.0 * k_pi - 1e-9;
+  if (range > 0.0 && fov > 0.0) footprints = sensor_instants(result, options.sensor_snapshots);
+}
+
+Box Figure::extent() const {
+  Box box;
+  for (const Vec2& p : planned) box.add(p);
+  for (const Sample& s : samples) box.add(s.position);
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
     const ShapeSpec& shape = spec.obstacles[i].shape;
     if (const auto* c = std::get_if<CircleShape>(&shape)) {
       for (const ObstaclePose& p : poses[i]) box.add_disc(p.position, c->radius);
@@ -458,12 +470,6 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       for (const Vec2& v : world_polygon(*poly, poses[i].front())) box.add_disc(v, safety);
     }
   }
-
-  const double range = finite_or(spec.sensor.range, 0.0);
-  const double fov = std::clamp(finite_or(spec.sensor.field_of_view, 0.0), 0.0, 2.0 * k_pi);
-  const bool full_disc = fov >= 2.0 * k_pi - 1e-9;
-  std::vector<std::size_t> footprints;
-  if (range > 0.0 && fov > 0.0) footprints = sensor_instants(result, options.sensor_snapshots);
   for (const std::size_t i : footprints) {
     const Sample& s = samples[i];
     box.add(s.position);
@@ -477,10 +483,13 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     }
   }
   if (box.empty()) box = Box{-1.0, 1.0, -1.0, 1.0};
+  return box;
+}
 
-  // ---- limits: 5% margin, at least 1 ft, aspect ratio kept within [0.3, 1.2]
-  double xspan = std::max(box.xmax - box.xmin, 1.0);
-  double yspan = std::max(box.ymax - box.ymin, 1.0);
+void Figure::set_limits(const Box& box) {
+  // 5% margin, at least 1 ft, aspect ratio kept within [0.3, 1.2].
+  xspan = std::max(box.xmax - box.xmin, 1.0);
+  yspan = std::max(box.ymax - box.ymin, 1.0);
   double xmid = 0.5 * (box.xmin + box.xmax);
   double ymid = 0.5 * (box.ymin + box.ymax);
   xspan *= 1.1;
@@ -492,19 +501,15 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     xspan = yspan = 2.0;
     xmid = ymid = 0.0;
   }
-  const double xmin = xmid - 0.5 * xspan;
-  const double xmax = xmid + 0.5 * xspan;
-  const double ymin = ymid - 0.5 * yspan;
-  const double ymax = ymid + 0.5 * yspan;
+  xmin = xmid - 0.5 * xspan;
+  xmax = xmid + 0.5 * xspan;
+  ymin = ymid - 0.5 * yspan;
+  ymax = ymid + 0.5 * yspan;
+}
 
-  // ---- layout (px)
-  const double width = std::clamp(static_cast<double>(options.width), 300.0, 20000.0);
+void Figure::lay_out() {
+  width = std::clamp(static_cast<double>(options.width), 300.0, 20000.0);
   const double right = 24.0;
-  double left = 72.0;
-  double scale = 1.0;
-  double xstep = 1.0;
-  double ystep = 1.0;
-  std::vector<double> xticks, yticks;
   for (int pass = 0; pass < 2; ++pass) {
     scale = (width - left - right) / xspan;
     xticks = axis_ticks(xmin, xmax, scale, xstep);
@@ -513,23 +518,31 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     for (const double v : yticks) longest = std::max(longest, tick_label(v, ystep).size());
     left = 38.0 + static_cast<double>(longest) * k_char_px + 8.0;
   }
-  const double plot_w = width - left - right;
+  plot_w = width - left - right;
   scale = plot_w / xspan;
-  const double plot_h = yspan * scale;
+  plot_h = yspan * scale;
 
   // Glyph advances of the 12 px description and the 11.5 px caption, about 0.52 em.
-  const auto chars_per_line = [width](double char_px) {
+  const auto chars_per_line = [this](double char_px) {
     return static_cast<std::size_t>(std::max(20.0, (width - 40.0) / char_px));
   };
-  const std::string title = spec.name.empty() ? result.name : spec.name;
-  const std::vector<std::string> desc = wrap(spec.description, chars_per_line(6.3), 3);
-  const double top = 40.0 + 16.0 * static_cast<double>(desc.size()) + 8.0;
-  const Frame f{xmin, ymax, scale, left, top};
-  const double bottom = top + plot_h;
+  title = spec.name.empty() ? result.name : spec.name;
+  desc = wrap(spec.description, chars_per_line(6.3), 3);
+  top = 40.0 + 16.0 * static_cast<double>(desc.size()) + 8.0;
+  f = Frame{xmin, ymax, scale, left, top};
+  bottom = top + plot_h;
 
-  // ---- the legend
-  bool any_moving = std::any_of(moving.begin(), moving.end(), [](bool b) { return b; });
-  std::vector<LegendEntry> legend;
+  build_legend();
+  place_legend();
+
+  if (options.metrics_caption) caption = caption_lines(spec, result, chars_per_line(6.0));
+  caption_top = legend_top + legend_h + 20.0;
+  height = caption_top + 15.0 * static_cast<double>(caption.size()) + 6.0;
+}
+
+void Figure::build_legend() {
+  const bool any_moving = std::any_of(moving.begin(), moving.end(), [](bool b) { return b; });
+  legend.clear();
   using Kind = LegendEntry::Kind;
   legend.push_back({Kind::line, "planned path", k_path_colour, "7 5", 1.5});
   legend.push_back({Kind::line, "track", k_track_colour, "", 2.0});
@@ -560,41 +573,27 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     legend.push_back({Kind::square_marker, "end", "", "", 1.0});
   }
   legend.push_back({Kind::cross_marker, "path end", "", "", 1.0});
+}
 
-  struct Placed {
-    std::size_t entry;
-    double x;
-    std::size_t row;
-  };
-  std::vector<Placed> placed;
-  std::size_t rows = 1;
-  double legend_w = 0.0;
-  {
-    const double max_w = plot_w - 16.0;
-    double x = 0.0;
-    for (std::size_t i = 0; i < legend.size(); ++i) {
-      const double w = 30.0 + static_cast<double>(utf8_length(legend[i].label)) * k_char_px;
-      if (x > 0.0 && x + w > max_w) {
-        ++rows;
-        x = 0.0;
-      }
-      placed.push_back({i, x, rows - 1});
-      x += w + 14.0;
-      legend_w = std::max(legend_w, x - 14.0);
+void Figure::place_legend() {
+  const double max_w = plot_w - 16.0;
+  double x = 0.0;
+  for (std::size_t i = 0; i < legend.size(); ++i) {
+    const double w = 30.0 + static_cast<double>(utf8_length(legend[i].label)) * k_char_px;
+    if (x > 0.0 && x + w > max_w) {
+      ++rows;
+      x = 0.0;
     }
+    placed.push_back({i, x, rows - 1});
+    x += w + 14.0;
+    legend_w = std::max(legend_w, x - 14.0);
   }
-  const double legend_top = bottom + 50.0;
-  const double legend_h = 18.0 * static_cast<double>(rows) + 10.0;
-  const double legend_left = left + 0.5 * (plot_w - legend_w - 16.0);
+  legend_top = bottom + 50.0;
+  legend_h = 18.0 * static_cast<double>(rows) + 10.0;
+  legend_left = left + 0.5 * (plot_w - legend_w - 16.0);
+}
 
-  std::vector<std::string> caption;
-  if (options.metrics_caption) caption = caption_lines(spec, result, chars_per_line(6.0));
-  const double caption_top = legend_top + legend_h + 20.0;
-  const double height = caption_top + 15.0 * static_cast<double>(caption.size()) + 6.0;
-
-  // ---- output
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
+void Figure::draw_header(std::ostringstream& o) const {
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << px(width)
     << "\" height=\"" << px(height) << "\" viewBox=\"0 0 " << px(width) << ' ' << px(height)
@@ -605,7 +604,6 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
   // Safety outlines of polygons: every curve at distance `safety` from an edge or a vertex,
   // masked by the region nearer than that (less a pixel): what remains is the exact outline
   // of the polygon grown by the safety radius, concave polygons included.
-  std::vector<std::size_t> masked;
   for (std::size_t i = 0; i < n_obstacles && safety > 0.0; ++i) {
     const auto* poly = std::get_if<PolygonShape>(&spec.obstacles[i].shape);
     if (poly == nullptr) continue;
@@ -619,12 +617,13 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       o << " stroke=\"#000000\" stroke-width=\"" << px(stroke) << "\" stroke-linejoin=\"round\"";
     }
     o << "/></mask>\n";
-    masked.push_back(i);
   }
   o << "</defs>\n";
   o << "<rect x=\"0\" y=\"0\" width=\"" << px(width) << "\" height=\"" << px(height)
     << "\" fill=\"#ffffff\"/>\n";
+}
 
+void Figure::draw_titles(std::ostringstream& o) const {
   // Title and description.
   o << "<text x=\"" << px(width / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\" "
     << "font-weight=\"bold\" fill=\"#111111\">" << escape(title) << "</text>\n";
@@ -633,7 +632,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#444444\">" << escape(desc[k])
       << "</text>\n";
   }
+}
 
+void Figure::draw_grid(std::ostringstream& o) const {
   // Grid.
   o << "<g class=\"grid\" stroke=\"#e6e6e6\" stroke-width=\"0.8\">\n";
   for (const double v : xticks) {
@@ -645,9 +646,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       << "\" y2=\"" << px(f.y(v)) << "\"/>\n";
   }
   o << "</g>\n";
+}
 
-  o << "<g clip-path=\"url(#plot-area)\">\n";
-
+void Figure::draw_sensor_footprints(std::ostringstream& o) const {
   // Sensor footprints.
   for (const std::size_t i : footprints) {
     const Sample& s = samples[i];
@@ -672,7 +673,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     o << " fill=\"" << k_sensor_colour << "\" fill-opacity=\"0.1\" stroke=\"" << k_sensor_colour
       << "\" stroke-opacity=\"0.5\" stroke-width=\"0.8\"/>\n";
   }
+}
 
+void Figure::draw_safety_outlines(std::ostringstream& o) const {
   // Safety outlines at the first pose.
   for (std::size_t i = 0; i < n_obstacles && safety > 0.0; ++i) {
     const ShapeSpec& shape = spec.obstacles[i].shape;
@@ -709,26 +712,31 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     }
     o << "</g>\n";
   }
+}
 
+void Figure::draw_outline(std::ostringstream& o, std::size_t i, const ObstaclePose& pose,
+                          const char* cls, double fill_opacity, double stroke_opacity,
+                          const char* stroke) const {
+  if (!finite(pose.position)) return;
+  const ShapeSpec& shape = spec.obstacles[i].shape;
+  if (const auto* c = std::get_if<CircleShape>(&shape)) {
+    o << "<circle class=\"" << cls << "\" cx=\"" << px(f.x(pose.position.x())) << "\" cy=\""
+      << px(f.y(pose.position.y())) << "\" r=\""
+      << px(std::max(0.0, finite_or(c->radius, 0.0)) * scale) << '"';
+  } else if (const auto* poly = std::get_if<PolygonShape>(&shape)) {
+    o << "<polygon class=\"" << cls << "\" points=\"" << points_attr(f, world_polygon(*poly, pose))
+      << '"';
+  } else {
+    return;
+  }
+  o << " fill=\"" << k_obstacle_fill << "\" fill-opacity=\"" << px(fill_opacity) << "\" stroke=\""
+    << stroke << "\" stroke-opacity=\"" << px(stroke_opacity)
+    << "\" stroke-width=\"1.2\" stroke-linejoin=\"round\"/>\n";
+}
+
+void Figure::draw_obstacles(std::ostringstream& o) const {
   // Obstacles: trails and ghosts of moving ones, then every initial outline, then final ones.
-  auto outline = [&](std::size_t i, const ObstaclePose& pose, const char* cls, double fill_opacity,
-                     double stroke_opacity, const char* stroke = k_obstacle_edge) {
-    if (!finite(pose.position)) return;
-    const ShapeSpec& shape = spec.obstacles[i].shape;
-    if (const auto* c = std::get_if<CircleShape>(&shape)) {
-      o << "<circle class=\"" << cls << "\" cx=\"" << px(f.x(pose.position.x())) << "\" cy=\""
-        << px(f.y(pose.position.y())) << "\" r=\""
-        << px(std::max(0.0, finite_or(c->radius, 0.0)) * scale) << '"';
-    } else if (const auto* poly = std::get_if<PolygonShape>(&shape)) {
-      o << "<polygon class=\"" << cls << "\" points=\""
-        << points_attr(f, world_polygon(*poly, pose)) << '"';
-    } else {
-      return;
-    }
-    o << " fill=\"" << k_obstacle_fill << "\" fill-opacity=\"" << px(fill_opacity) << "\" stroke=\""
-      << stroke << "\" stroke-opacity=\"" << px(stroke_opacity)
-      << "\" stroke-width=\"1.2\" stroke-linejoin=\"round\"/>\n";
-  };
+
   for (std::size_t i = 0; i < n_obstacles; ++i) {
     if (!moving[i]) continue;
     std::vector<Vec2> trail;
@@ -744,13 +752,17 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     for (std::size_t g = 0; g < k; ++g) {
       const double at =
           static_cast<double>(g + 1) * static_cast<double>(last) / static_cast<double>(k + 1);
-      outline(i, poses[i][static_cast<std::size_t>(std::lround(at))], "ghost", 0.12, 0.35);
+      draw_outline(o, i, poses[i][static_cast<std::size_t>(std::lround(at))], "ghost", 0.12, 0.35);
     }
   }
-  for (std::size_t i = 0; i < n_obstacles; ++i) outline(i, poses[i].front(), "obstacle", 0.85, 1.0);
+  for (std::size_t i = 0; i < n_obstacles; ++i)
+    draw_outline(o, i, poses[i].front(), "obstacle", 0.85, 1.0);
   for (std::size_t i = 0; i < n_obstacles; ++i) {
-    if (moving[i]) outline(i, poses[i].back(), "obstacle-final", 0.45, 0.8);
+    if (moving[i]) draw_outline(o, i, poses[i].back(), "obstacle-final", 0.45, 0.8);
   }
+}
+
+void Figure::draw_closest_approaches(std::ostringstream& o) const {
   // Each moving obstacle where it was when the UAV came closest to it, with its direction of
   // travel and a line to the UAV's position at that instant.
   for (std::size_t i = 0; i < n_obstacles; ++i) {
@@ -771,7 +783,7 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     if (!finite(at.position) || !finite(uav_at)) continue;
     o << "<g class=\"closest-approach\" data-obstacle=\"" << i << "\" data-t=\""
       << px(samples[best].t) << "\">\n";
-    outline(i, at, "closest", 0.0, 1.0, k_closest_colour);
+    draw_outline(o, i, at, "closest", 0.0, 1.0, k_closest_colour);
     o << "<line x1=\"" << px(f.x(at.position.x())) << "\" y1=\"" << px(f.y(at.position.y()))
       << "\" x2=\"" << px(f.x(uav_at.x())) << "\" y2=\"" << px(f.y(uav_at.y())) << "\" stroke=\""
       << k_closest_colour << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
@@ -800,7 +812,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     }
     o << "</g>\n";
   }
+}
 
+void Figure::draw_planned_path(std::ostringstream& o) const {
   // Planned path and its end.
   {
     const std::string pts = points_attr(f, planned);
@@ -809,7 +823,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
         << k_path_colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\"/>\n";
     }
   }
+}
 
+void Figure::draw_track(std::ostringstream& o) const {
   // The UAV track: one polyline per run of a mode, each segment coloured by its first sample.
   for (std::size_t b = 0; b < samples.size();) {
     std::size_t e = b;
@@ -826,9 +842,11 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     }
     b = e + 1;
   }
+}
 
+void Figure::draw_markers(std::ostringstream& o) const {
   // Markers: path end (a cross), start (open circle), end of the run (filled square).
-  LegendEntry cross{Kind::cross_marker, "", "", "", 1.0};
+  const LegendEntry cross{LegendEntry::Kind::cross_marker, "", "", "", 1.0};
   if (const Vec2 g = path.end(); finite(g)) draw_swatch(o, cross, f.x(g.x()) - 12.0, f.y(g.y()));
   if (!samples.empty()) {
     const Vec2& s0 = samples.front().position;
@@ -842,8 +860,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
         << "\" width=\"8\" height=\"8\" fill=\"#222222\"/>\n";
     }
   }
-  o << "</g>\n";
+}
 
+void Figure::draw_axes(std::ostringstream& o) const {
   // Axes: frame, ticks, labels, titles.
   o << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(plot_w)
     << "\" height=\"" << px(plot_h) << "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1\"/>\n";
@@ -871,7 +890,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
     << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222222\">x (ft)</text>\n";
   o << "<text transform=\"translate(16," << px(top + plot_h / 2)
     << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222222\">y (ft)</text>\n";
+}
 
+void Figure::draw_legend(std::ostringstream& o) const {
   // Legend.
   o << "<g class=\"legend\" font-size=\"11\" fill=\"#222222\">\n<rect x=\"" << px(legend_left)
     << "\" y=\"" << px(legend_top) << "\" width=\"" << px(legend_w + 16.0) << "\" height=\""
@@ -886,7 +907,9 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       << escape(legend[p.entry].label) << "</text>\n";
   }
   o << "</g>\n";
+}
 
+void Figure::draw_caption(std::ostringstream& o) const {
   // Caption.
   for (std::size_t k = 0; k < caption.size(); ++k) {
     o << "<text class=\"caption\" x=\"" << px(width / 2) << "\" y=\""
@@ -894,223 +917,13 @@ std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Res
       << "\" text-anchor=\"middle\" font-size=\"11.5\" fill=\"#333333\">" << escape(caption[k])
       << "</text>\n";
   }
-  o << "</svg>\n";
-  return o.str();
-}
-
-// ---- CSV --------------------------------------------------------------------------------
-
-namespace {
-
-std::string csv_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return to_chars_string(v, std::chars_format::general, 17);
 }
 
 }  // namespace
 
-std::string trajectory_csv(const Result& result) {
-  std::string out = "t,x,y,heading,speed,mode,cross_track,nearest\n";
-  out.reserve(out.size() + result.samples.size() * 160);
-  for (const Sample& s : result.samples) {
-    out += csv_number(s.t);
-    out += ',';
-    out += csv_number(s.position.x());
-    out += ',';
-    out += csv_number(s.position.y());
-    out += ',';
-    out += csv_number(s.heading);
-    out += ',';
-    out += csv_number(s.speed);
-    out += ',';
-    out += to_string(s.mode);
-    out += ',';
-    out += csv_number(s.cross_track);
-    out += ',';
-    out += csv_number(s.nearest);
-    out += '\n';
-  }
-  return out;
-}
-
-// ---- JSON -------------------------------------------------------------------------------
-
-namespace {
-
-std::string json_string(std::string_view raw) {
-  constexpr std::string_view hex = "0123456789abcdef";
-  const std::string s = sanitize_utf8(raw);
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          out += "\\u00";
-          out += hex[static_cast<unsigned char>(c) >> 4];
-          out += hex[static_cast<unsigned char>(c) & 0x0f];
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + '"';
-}
-
-std::string json_number(double v) { return std::isfinite(v) ? shortest(v) : "null"; }
-
-std::string json_number(const std::optional<double>& v) { return v ? json_number(*v) : "null"; }
-
-}  // namespace
-
-std::string metrics_json(const ScenarioSpec& spec, const Result& result) {
-  const Metrics& m = result.metrics;
-  const std::string name = spec.name.empty() ? result.name : spec.name;
-  std::vector<std::pair<std::string, std::string>> kv = {
-      {"name", json_string(name)},
-      {"model", json_string(to_string(spec.model))},
-      {"collision", m.collision ? "true" : "false"},
-      {"min_clearance", json_number(m.min_clearance)},
-      {"safety_radius", json_number(spec.safety_radius)},
-      {"clearance_ok", m.min_clearance >= spec.safety_radius ? "true" : "false"},
-      {"cross_track_rms", json_number(m.cross_track_rms)},
-      {"cross_track_max", json_number(m.cross_track_max)},
-      {"path_length_ratio", json_number(m.path_length_ratio)},
-      {"time_to_rejoin", json_number(m.time_to_rejoin)},
-      {"rejoined", m.rejoined ? "true" : "false"},
-      {"arrival_time", json_number(m.arrival_time)},
-      {"arrived", m.arrival_time.has_value() ? "true" : "false"},
-      {"time_avoiding", json_number(m.time_avoiding)},
-      {"mode_switches", std::to_string(m.mode_switches)},
-      {"avoidances", std::to_string(m.avoidances)},
-      {"duration", json_number(m.duration)},
-  };
-  std::string episodes;
-  if (result.episodes.empty()) {
-    episodes = "[]";
-  } else {
-    episodes = "[\n";
-    for (std::size_t i = 0; i < result.episodes.size(); ++i) {
-      const Episode& e = result.episodes[i];
-      episodes += "    {\n      \"start\": " + json_number(e.start) +
-                  ",\n      \"end\": " + json_number(e.end) +
-                  ",\n      \"rejoined\": " + json_number(e.rejoined) + "\n    }";
-      episodes += i + 1 < result.episodes.size() ? ",\n" : "\n";
-    }
-    episodes += "  ]";
-  }
-  kv.emplace_back("episodes", episodes);
-  kv.emplace_back("seed", std::to_string(spec.seed));
-
-  std::string out = "{\n";
-  for (std::size_t i = 0; i < kv.size(); ++i) {
-    out += "  \"" + kv[i].first + "\": " + kv[i].second;
-    out += i + 1 < kv.size() ? ",\n" : "\n";
-  }
-  return out + "}\n";
-}
-
-// ---- HTML -------------------------------------------------------------------------------
-
-std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector<Result>& results,
-                       const std::vector<std::string>& extra_figures) {
-  if (specs.size() != results.size()) {
-    throw Error("index_html: " + std::to_string(specs.size()) + " scenario specs but " +
-                std::to_string(results.size()) + " results");
-  }
-  std::ostringstream o;
-  o.imbue(std::locale::classic());
-  const char* title = "fuzzynav \xe2\x80\x94 UAV path tracking and obstacle avoidance";
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-    << "<title>" << title << "</title>\n<style>\n"
-    << "body { font-family: \"DejaVu Sans\", Helvetica, Arial, sans-serif; color: #222; "
-       "max-width: 1000px; margin: 2em auto; padding: 0 1em; line-height: 1.45; }\n"
-    << "h1 { font-size: 1.6em; margin-bottom: 0.2em; }\n"
-    << "h2 { font-size: 1.25em; margin-top: 2em; border-bottom: 1px solid #ddd; }\n"
-    << "table { border-collapse: collapse; font-size: 0.85em; margin: 1em 0; }\n"
-    << "th, td { border: 1px solid #ccc; padding: 0.3em 0.55em; text-align: right; }\n"
-    << "th { background: #f2f2f2; }\n"
-    << "td:first-child, td:nth-child(2) { text-align: left; }\n"
-    << "tr:nth-child(even) td { background: #fafafa; }\n"
-    << "td.fail, tr:nth-child(even) td.fail { background: #fbdada; color: #8b0000; "
-       "font-weight: bold; }\n"
-    << "td.ok { color: #1b6e1b; }\n"
-    << "img { max-width: 100%; height: auto; border: 1px solid #e3e3e3; }\n"
-    << "p.note { color: #555; font-size: 0.9em; }\n"
-    << "</style>\n</head>\n<body>\n<h1>" << title << "</h1>\n";
-
-  std::size_t passing = 0;
-  std::ostringstream rows;
-  rows.imbue(std::locale::classic());
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const ScenarioSpec& spec = specs[i];
-    const Metrics& m = results[i].metrics;
-    const std::string name = spec.name.empty() ? results[i].name : spec.name;
-    const bool clearance_ok = m.min_clearance >= spec.safety_radius;
-    const bool arrived = m.arrival_time.has_value();
-    if (passed(spec, m)) ++passing;
-    auto cell = [&rows](bool ok, const std::string& text) {
-      rows << "<td class=\"" << (ok ? "ok" : "fail") << "\">" << text << "</td>";
-    };
-    rows << "<tr><td><a href=\"#run-" << i << "\">" << escape(name) << "</a></td><td>"
-         << to_string(spec.model) << "</td>";
-    cell(!m.collision, m.collision ? "yes" : "no");
-    cell(clearance_ok,
-         (std::isinf(m.min_clearance) && m.min_clearance > 0 ? std::string("none")
-                                                             : readable(m.min_clearance)) +
-             " / " + readable(spec.safety_radius));
-    rows << "<td>" << readable(m.cross_track_rms) << " / " << readable(m.cross_track_max)
-         << "</td><td>" << readable(m.path_length_ratio, 3) << "</td>";
-    cell(m.rejoined, m.time_to_rejoin ? readable(*m.time_to_rejoin)
-                                      : std::string(m.rejoined ? "\xe2\x80\x94" : "never"));
-    cell(arrived, arrived ? readable(*m.arrival_time) : "not reached");
-    rows << "<td>" << readable(m.time_avoiding) << "</td><td>" << m.mode_switches << "</td></tr>\n";
-  }
-
-  o << "<p class=\"note\">" << results.size() << " run" << (results.size() == 1 ? "" : "s") << ", "
-    << passing
-    << " without collision, with clearance at least the safety radius, rejoined and arrived. "
-       "Distances in feet, times in seconds.</p>\n";
-  o << "<h2>Metrics</h2>\n<table>\n<thead><tr><th>run</th><th>model</th><th>collision</th>"
-    << "<th>min clearance / safety radius</th><th>cross-track RMS / max</th><th>path ratio</th>"
-    << "<th>time to rejoin</th><th>arrival</th><th>time avoiding</th><th>mode switches</th>"
-    << "</tr></thead>\n<tbody>\n"
-    << rows.str() << "</tbody>\n</table>\n";
-
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const std::string name = specs[i].name.empty() ? results[i].name : specs[i].name;
-    o << "<section id=\"run-" << i << "\">\n<h2>" << escape(name) << "</h2>\n";
-    if (!specs[i].description.empty()) o << "<p>" << escape(specs[i].description) << "</p>\n";
-    o << "<img src=\"" << escape(url_encode(name + "/figure.svg")) << "\" alt=\"run figure of "
-      << escape(name) << "\">\n</section>\n";
-  }
-
-  if (!extra_figures.empty()) {
-    o << "<section id=\"control-surfaces\">\n<h2>Control surfaces</h2>\n";
-    for (const std::string& fig : extra_figures) {
-      o << "<figure><img src=\"" << escape(url_encode(fig)) << "\" alt=\"" << escape(fig)
-        << "\"><figcaption>" << escape(fig) << "</figcaption></figure>\n";
-    }
-    o << "</section>\n";
-  }
-  o << "</body>\n</html>\n";
-  return o.str();
+std::string render_run_svg(const ScenarioSpec& spec, const Path& path, const Result& result,
+                           const FigureOptions& options) {
+  return Figure(spec, path, result, options).svg();
 }
 
 }  // namespace uav
