@@ -279,9 +279,11 @@ A finished run: one entry per logged sample in each array.
 
 Attributes
 ----------
-t, x, y, heading, speed, cross_track, nearest : numpy.ndarray
+t, x, y, course, speed, cross_track, nearest : numpy.ndarray
     Time (s), position (ft), direction of motion (rad), speed (ft/s), signed distance to
     the path (ft, + left), smallest distance to any obstacle (ft, inf if none).
+heading : numpy.ndarray
+    The same as ``course`` (its earlier name, kept).
 mode : numpy.ndarray of uint8
     Index into ``fuzzynav.uav.MODES`` (``"track"``, ``"avoid"``, ``"rejoin"``).
 detections : numpy.ndarray
@@ -314,10 +316,15 @@ scenario : Scenario
                                return sample_column(
                                    r, [](const uav::Sample& s) { return s.position.y(); });
                              })
+      .def_property_readonly("course",
+                             [](const Run& r) {
+                               return sample_column(r,
+                                                    [](const uav::Sample& s) { return s.course; });
+                             })
       .def_property_readonly("heading",
                              [](const Run& r) {
                                return sample_column(r,
-                                                    [](const uav::Sample& s) { return s.heading; });
+                                                    [](const uav::Sample& s) { return s.course; });
                              })
       .def_property_readonly("speed",
                              [](const Run& r) {

@@ -55,7 +55,7 @@ TEST(MetricsArrival, UnicycleWithALongLookAheadArrives) {
   ASSERT_FALSE(r.samples.empty());
   EXPECT_EQ(*r.metrics.arrival_time, r.samples.back().t);
   const uav::Sample& last = r.samples.back();
-  const Vec2 control = last.position + 30.0 * Vec2(std::cos(last.heading), std::sin(last.heading));
+  const Vec2 control = last.position + 30.0 * Vec2(std::cos(last.course), std::sin(last.course));
   EXPECT_LE((control - Vec2(1000, 0)).norm(), 10.0);
   // The UAV itself was never within the arrival radius: judged at its position (as the paper
   // model is), the same log has no arrival.
@@ -103,7 +103,7 @@ class HandLog : public ::testing::Test {
     uav::Sample s;
     s.t = t;
     s.position = Vec2(x, 0.0);
-    s.heading = 0.0;
+    s.course = 0.0;
     s.mode = mode;
     s.nearest = 50.0;
     return s;
@@ -164,7 +164,7 @@ TEST_F(HandLog, TheControlPointDecides) {
   EXPECT_TRUE(uav::compute_metrics(unicycle, path, log(72.0), none).arrival_time.has_value());
   EXPECT_FALSE(uav::compute_metrics(spec, path, log(72.0), none).arrival_time.has_value());
   std::vector<uav::Sample> west = log(95.0);
-  west.back().heading = std::numbers::pi;
+  west.back().course = std::numbers::pi;
   EXPECT_FALSE(uav::compute_metrics(unicycle, path, west, none).arrival_time.has_value());
   EXPECT_TRUE(uav::compute_metrics(spec, path, west, none).arrival_time.has_value());
   // At the unicycle's control point the cut-short rule applies as well.

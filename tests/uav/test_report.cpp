@@ -78,7 +78,7 @@ uav::Result demo_result() {
     uav::Sample s;
     s.t = 0.5 * static_cast<double>(i);
     s.position = {sample_x(i), sample_y(i)};
-    s.heading = 0.1 * static_cast<double>(i) / 7.0;
+    s.course = 0.1 * static_cast<double>(i) / 7.0;
     s.speed = 20.0;
     s.mode = demo_mode(i);
     s.cross_track = s.position.y();
@@ -87,7 +87,7 @@ uav::Result demo_result() {
     r.obstacle_poses[0].push_back({Vec2(300.0, 20.0), 0.0});
     r.obstacle_poses[1].push_back({Vec2(600.0, triangle_y(i)), k_pi / 2});
   }
-  r.samples[7].heading = 0.1 + 0.2;  // 0.30000000000000004: needs all 17 digits
+  r.samples[7].course = 0.1 + 0.2;  // 0.30000000000000004: needs all 17 digits
   r.episodes.push_back({15.0, 30.0, 40.0});
   r.episodes.push_back({45.0, 50.0, std::nullopt});
   r.metrics.collision = false;
@@ -474,8 +474,8 @@ TEST(RunSvg, EmptyResultIsStillAFigure) {
 TEST(RunSvg, NonFiniteSamplesNeverReachTheOutput) {
   uav::Result r = demo_result();
   r.samples[50].position = {k_nan, k_inf};
-  r.samples[50].heading = k_nan;
-  r.samples[40].heading = k_inf;
+  r.samples[50].course = k_nan;
+  r.samples[40].course = k_inf;
   r.obstacle_poses[1][60].position = {k_nan, 0.0};
   r.metrics.min_clearance = k_nan;
   r.metrics.cross_track_rms = k_inf;
@@ -534,7 +534,7 @@ TEST(TrajectoryCsv, HeaderRowsAndExactNumbers) {
     EXPECT_EQ(std::strtod(f[0].c_str(), nullptr), s.t) << i;
     EXPECT_EQ(std::strtod(f[1].c_str(), nullptr), s.position.x()) << i;
     EXPECT_EQ(std::strtod(f[2].c_str(), nullptr), s.position.y()) << i;
-    EXPECT_EQ(std::strtod(f[3].c_str(), nullptr), s.heading) << i;
+    EXPECT_EQ(std::strtod(f[3].c_str(), nullptr), s.course) << i;
     EXPECT_EQ(std::strtod(f[4].c_str(), nullptr), s.speed) << i;
     EXPECT_EQ(f[5], i < 30 || i >= 80 ? "track" : i < 60 ? "avoid" : "rejoin") << i;
     EXPECT_EQ(std::strtod(f[6].c_str(), nullptr), s.cross_track) << i;

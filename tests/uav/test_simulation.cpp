@@ -190,7 +190,7 @@ bool same_trajectory(const uav::Result& a, const uav::Result& b) {
   if (a.samples.size() != b.samples.size()) return false;
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     if (a.samples[k].position != b.samples[k].position ||
-        a.samples[k].heading != b.samples[k].heading || a.samples[k].mode != b.samples[k].mode) {
+        a.samples[k].course != b.samples[k].course || a.samples[k].mode != b.samples[k].mode) {
       return false;
     }
   }

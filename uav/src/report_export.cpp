@@ -42,7 +42,7 @@ std::string trajectory_csv(const Result& result) {
     out += ',';
     out += csv_number(s.position.y());
     out += ',';
-    out += csv_number(s.heading);
+    out += csv_number(s.course);  // the column keeps its name, heading
     out += ',';
     out += csv_number(s.speed);
     out += ',';

@@ -478,7 +478,7 @@ Box Figure::extent() const {
       continue;
     }
     for (int j = 0; j <= 32; ++j) {
-      const double a = s.heading - fov / 2.0 + fov * j / 32.0;
+      const double a = s.course - fov / 2.0 + fov * j / 32.0;
       box.add(s.position + range * Vec2(std::cos(a), std::sin(a)));
     }
   }
@@ -661,7 +661,7 @@ void Figure::draw_sensor_footprints(std::ostringstream& o) const {
       o << "circle class=\"sensor\" cx=\"" << px(cx) << "\" cy=\"" << px(cy) << "\" r=\"" << px(r)
         << '"';
     } else {
-      const double h = finite_or(s.heading, 0.0);
+      const double h = finite_or(s.course, 0.0);
       const double a0 = h - fov / 2.0;
       const double a1 = h + fov / 2.0;
       // y is flipped: counter-clockwise in the data is sweep-flag 0 on the page.

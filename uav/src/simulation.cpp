@@ -43,7 +43,7 @@ double unwrapped_heading(const State& s) {
 }
 
 /// The point the tracker steers onto the path: the look-ahead point for the unicycle, the
-/// UAV itself for the paper model (Sample::heading is the unicycle's heading).
+/// UAV itself for the paper model (Sample::course is the unicycle's heading).
 Vec2 control_point(const ScenarioSpec& spec, const Vec2& position, double heading) {
   if (spec.model == VehicleModel::paper) return position;
   return position + spec.tracker.look_ahead * Vec2(std::cos(heading), std::sin(heading));
@@ -92,7 +92,7 @@ Metrics compute_metrics(const ScenarioSpec& spec, const Path& path,
       if (s.mode != samples[k - 1].mode) ++m.mode_switches;
     }
     if (!m.arrival_time &&
-        arrived_at(path, control_point(spec, s.position, s.heading), spec.arrival_radius)) {
+        arrived_at(path, control_point(spec, s.position, s.course), spec.arrival_radius)) {
       m.arrival_time = s.t;
     }
   }
@@ -288,7 +288,7 @@ Result Simulation::run() {
     Sample s;
     s.t = t;
     s.position = pos;
-    s.heading = dir;
+    s.course = dir;
     s.speed = vel.norm();
     s.mode = mode;
     s.cross_track = proj.cross_track;

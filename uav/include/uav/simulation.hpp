@@ -26,7 +26,7 @@ namespace uav {
 struct Sample {
   double t = 0.0;                ///< s
   Vec2 position = Vec2::Zero();  ///< ft
-  double heading = 0.0;          ///< direction of motion, rad in (-pi, pi]
+  double course = 0.0;           ///< direction of motion (course()), rad in (-pi, pi]
   double speed = 0.0;            ///< |X'|, ft/s
   Mode mode = Mode::track;
   double cross_track = 0.0;    ///< signed distance to the path, ft, + left of travel
