@@ -10,12 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -23,18 +20,7 @@
 #include <uav/obstacle.hpp>
 #include <uav/sensor.hpp>
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts allocations so a test can check that deciding does none once warmed up.
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
 
 namespace {
 
@@ -417,13 +403,13 @@ TEST(AvoiderSilhouette, NoAllocationOnceWarmedUp) {
   }
   uav::Situation s = situation(dets);
   for (int k = 0; k < 3; ++k) (void)a.decide(s);
-  const long before = g_allocations.load();
+  const long before = uav_test::allocations();
   double sum = 0.0;
   for (int k = 0; k < 200; ++k) {
     s.detections = std::span<const Detection>(dets.data(), 1 + static_cast<std::size_t>(k) % 6);
     sum += a.decide(s).heading_change;
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(uav_test::allocations(), before);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

@@ -8,11 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <random>
 #include <string>
@@ -20,70 +18,19 @@
 
 #include <uav/potential_field.hpp>
 
-namespace {
-
-std::atomic<long> g_allocations{0};
-
-}  // namespace
-
-// Counts allocations so a test can check that decide() makes none once warmed up.
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
+#include "closed_loop.hpp"
 
 namespace {
 
 constexpr double k_pi = std::numbers::pi;
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double k_speed = 60.0;   // path speed, ft/s
-constexpr double k_safety = 10.0;  // ft
-constexpr double k_range = 150.0;  // sensor range, ft
+constexpr double k_speed = uav_test::k_loop_speed;    // path speed, ft/s
+constexpr double k_safety = uav_test::k_loop_safety;  // ft
 
-struct Circle {
-  uav::Vec2 centre;
-  double radius = 0.0;
-  uav::Vec2 velocity = uav::Vec2::Zero();
-};
-
-// What a sensor at `p` looking along `course` sees of `c`: nearest point and tangent points.
-uav::Detection see(std::size_t index, const Circle& c, const uav::Vec2& p, double course) {
-  const uav::Vec2 to = c.centre - p;
-  const double dist = to.norm();
-  const double bearing = std::atan2(to.y(), to.x());
-  const double half = std::asin(c.radius / dist);
-  const double tangent = std::sqrt(dist * dist - c.radius * c.radius);
-  uav::Detection det;
-  det.obstacle = index;
-  det.d = dist - c.radius;
-  det.alpha = uav::wrap_angle(bearing - course);
-  det.point = p + to / dist * det.d;
-  det.velocity = c.velocity;
-  det.left_alpha = det.alpha + half;
-  det.right_alpha = det.alpha - half;
-  det.left_point = p + tangent * uav::Vec2(std::cos(bearing + half), std::sin(bearing + half));
-  det.right_point = p + tangent * uav::Vec2(std::cos(bearing - half), std::sin(bearing - half));
-  return det;
-}
-
-// A UAV at `p` flying `course` next to the path y = 0 (travelled toward +x).
-uav::Situation situation(const uav::Vec2& p, double course,
-                         const std::vector<uav::Detection>& dets) {
-  uav::Situation s;
-  s.position = p;
-  s.course = course;
-  s.velocity = k_speed * uav::Vec2(std::cos(course), std::sin(course));
-  s.detections = dets;
-  s.path_point = uav::Vec2(p.x(), 0.0);
-  s.path_tangent = uav::Vec2::UnitX();
-  s.cross_track = p.y();
-  s.path_speed = k_speed;
-  s.safety_radius = k_safety;
-  return s;
-}
+using uav_test::Circle;
+using uav_test::see;
+using uav_test::situation;
 
 std::string message_of(const uav::PotentialFieldParams& p) {
   try {
@@ -157,40 +104,26 @@ struct Flight {
   double moved_last_5s = 0.0;
 };
 
-// A unicycle with a first-order heading response (rate = heading_change / 0.5 s) and an
-// immediate speed response, flown for `seconds` with the avoider in control whenever it has a
-// decision (else steering back to the path), from the path's start toward a circle on it.
+// The unicycle of closed_loop.hpp flown for `seconds` from the path's start toward a circle
+// on it.
 Flight fly(uav::AvoidancePolicy& avoider, const Circle& c, double seconds) {
   constexpr double dt = 0.05;
-  uav::Vec2 p(0.0, 0.0);
-  double course = 0.0;
-  double speed = k_speed;
-  Flight f;
-  std::vector<uav::Detection> dets;
-  dets.reserve(1);
   const int steps = static_cast<int>(seconds / dt);
-  uav::Vec2 at_5s_before_end = p;
-  for (int k = 0; k < steps; ++k) {
-    dets.clear();
-    const uav::Detection det = see(0, c, p, course);
-    if (det.d <= k_range) dets.push_back(det);
-    const auto r = avoider.decide(situation(p, course, dets));
-    if (r.valid) {
-      course += r.heading_change * dt / 0.5;
-      speed = r.speed;
-    } else {
-      // Nothing in view: steer for a point 100 ft ahead on the path (a stand-in tracker).
-      course += uav::wrap_angle(std::atan2(-p.y(), 100.0) - course) * dt / 0.5;
-      speed = k_speed;
-    }
-    p += speed * dt * uav::Vec2(std::cos(course), std::sin(course));
-    f.min_clearance = std::min(f.min_clearance, (p - c.centre).norm() - c.radius);
-    f.max_abs_y = std::max(f.max_abs_y, std::abs(p.y()));
-    f.min_y = std::min(f.min_y, p.y());
-    if (k == steps - static_cast<int>(5.0 / dt)) at_5s_before_end = p;
-  }
-  f.final_x = p.x();
-  f.moved_last_5s = (p - at_5s_before_end).norm();
+  Flight f;
+  uav::Vec2 last(0.0, 0.0);
+  uav::Vec2 at_5s_before_end = last;
+  uav_test::fly_unicycle(avoider, {c}, steps, dt,
+                         [&](int k, const uav::Vec2& p, const uav::AvoidanceDecision& /*r*/,
+                             const std::vector<Circle>& /*now*/) {
+                           f.min_clearance =
+                               std::min(f.min_clearance, (p - c.centre).norm() - c.radius);
+                           f.max_abs_y = std::max(f.max_abs_y, std::abs(p.y()));
+                           f.min_y = std::min(f.min_y, p.y());
+                           if (k == steps - static_cast<int>(5.0 / dt)) at_5s_before_end = p;
+                           last = p;
+                         });
+  f.final_x = last.x();
+  f.moved_last_5s = (last - at_5s_before_end).norm();
   return f;
 }
 
@@ -427,10 +360,10 @@ TEST(PotentialField, DecideDoesNotAllocateOnceWarm) {
   uav::PotentialFieldAvoider a;
   (void)a.decide(situation({0, 0}, 0.0, dets));
   const uav::Situation s = situation({1, 2}, 0.1, dets);
-  const long before = g_allocations.load();
+  const long before = uav_test::allocations();
   double sum = 0.0;
   for (int k = 0; k < 100; ++k) sum += a.decide(s).heading_change;
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(uav_test::allocations(), before);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

@@ -3,28 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts allocations so the tests can check that sensing and stepping do none.
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
 
 namespace {
 
@@ -347,7 +334,7 @@ TEST(Sensor, SensingAndSteppingDoNotAllocate) {
   obstacles.push_back(circle({60, 0}, 10));
   std::vector<Detection> out;
   out.reserve(obstacles.size());
-  const long before = g_allocations.load();
+  const long before = uav_test::allocations();
   Vec2 uav(0, 0);
   std::size_t seen = 0;
   for (int i = 0; i < 200; ++i) {
@@ -356,7 +343,7 @@ TEST(Sensor, SensingAndSteppingDoNotAllocate) {
     sensor.sense(uav, 0.0, obstacles, out);
     seen += out.size();
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(uav_test::allocations(), before);
   EXPECT_GT(seen, 0u);
 }
 

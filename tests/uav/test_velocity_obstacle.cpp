@@ -9,11 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <random>
 #include <string>
@@ -21,70 +19,20 @@
 
 #include <uav/velocity_obstacle.hpp>
 
-namespace {
-
-std::atomic<long> g_allocations{0};
-
-}  // namespace
-
-// Counts allocations so a test can check that decide() makes none once warmed up.
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.hpp"
+#include "closed_loop.hpp"
 
 namespace {
 
 constexpr double k_pi = std::numbers::pi;
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double k_speed = 60.0;   // path speed, ft/s
-constexpr double k_safety = 10.0;  // ft
+constexpr double k_speed = uav_test::k_loop_speed;    // path speed, ft/s
+constexpr double k_safety = uav_test::k_loop_safety;  // ft
 constexpr double k_degree = k_pi / 180.0;
 
-struct Circle {
-  uav::Vec2 centre;
-  double radius = 0.0;
-  uav::Vec2 velocity = uav::Vec2::Zero();
-};
-
-// What a sensor at `p` looking along `course` sees of `c`: nearest point and tangent points.
-uav::Detection see(std::size_t index, const Circle& c, const uav::Vec2& p, double course) {
-  const uav::Vec2 to = c.centre - p;
-  const double dist = to.norm();
-  const double bearing = std::atan2(to.y(), to.x());
-  const double half = std::asin(std::min(1.0, c.radius / dist));
-  const double tangent = std::sqrt(std::max(0.0, dist * dist - c.radius * c.radius));
-  uav::Detection det;
-  det.obstacle = index;
-  det.d = dist - c.radius;
-  det.alpha = uav::wrap_angle(bearing - course);
-  det.point = p + to / dist * det.d;
-  det.velocity = c.velocity;
-  det.left_alpha = det.alpha + half;
-  det.right_alpha = det.alpha - half;
-  det.left_point = p + tangent * uav::Vec2(std::cos(bearing + half), std::sin(bearing + half));
-  det.right_point = p + tangent * uav::Vec2(std::cos(bearing - half), std::sin(bearing - half));
-  return det;
-}
-
-// A UAV at `p` flying `course` next to the path y = 0 (travelled toward +x).
-uav::Situation situation(const uav::Vec2& p, double course,
-                         const std::vector<uav::Detection>& dets) {
-  uav::Situation s;
-  s.position = p;
-  s.course = course;
-  s.velocity = k_speed * uav::Vec2(std::cos(course), std::sin(course));
-  s.detections = dets;
-  s.path_point = uav::Vec2(p.x(), 0.0);
-  s.path_tangent = uav::Vec2::UnitX();
-  s.cross_track = p.y();
-  s.path_speed = k_speed;
-  s.safety_radius = k_safety;
-  return s;
-}
+using uav_test::Circle;
+using uav_test::see;
+using uav_test::situation;
 
 // The commanded velocity, world frame.
 uav::Vec2 velocity_of(const uav::AvoidanceDecision& r, double course) {
@@ -373,42 +321,29 @@ TEST(VelocityObstacle, InvalidDetectionsAreSkipped) {
   EXPECT_FALSE(uav::VelocityObstacleAvoider{}.decide(s).valid);
 }
 
-// Flies a unicycle (heading rate = heading_change / 0.5 s, immediate speed) with the avoider
-// in control against circles; returns the decisions and the smallest clearance.
+// Flies the unicycle of closed_loop.hpp with the avoider against circles; returns the
+// decisions and the smallest clearance.
 struct Flight {
   std::vector<double> headings, speeds;
   double min_clearance = std::numeric_limits<double>::infinity();
 };
 Flight fly(uav::AvoidancePolicy& avoider, const std::vector<Circle>& circles, double seconds) {
   constexpr double dt = 0.05;
-  uav::Vec2 p(0.0, 0.0);
-  double course = 0.0;
-  double speed = k_speed;
+  int steps = 0;
+  for (double t = 0.0; t < seconds; t += dt) ++steps;  // t = 0, dt, ... while below seconds
   Flight f;
-  std::vector<Circle> now = circles;
-  std::vector<uav::Detection> dets;
-  for (double t = 0.0; t < seconds; t += dt) {
-    dets.clear();
-    for (std::size_t i = 0; i < now.size(); ++i) {
-      const uav::Detection det = see(i, now[i], p, course);
-      if (det.d <= 150.0) dets.push_back(det);
-    }
-    const auto r = avoider.decide(situation(p, course, dets));
-    if (r.valid) {
-      course += r.heading_change * dt / 0.5;
-      speed = r.speed;
-      f.headings.push_back(r.heading_change);
-      f.speeds.push_back(r.speed);
-    } else {
-      course += uav::wrap_angle(std::atan2(-p.y(), 100.0) - course) * dt / 0.5;
-      speed = k_speed;
-    }
-    p += speed * dt * uav::Vec2(std::cos(course), std::sin(course));
-    for (Circle& c : now) {
-      c.centre += c.velocity * dt;
-      f.min_clearance = std::min(f.min_clearance, (p - c.centre).norm() - c.radius);
-    }
-  }
+  uav_test::fly_unicycle(avoider, circles, steps, dt,
+                         [&](int /*k*/, const uav::Vec2& p, const uav::AvoidanceDecision& r,
+                             const std::vector<Circle>& now) {
+                           if (r.valid) {
+                             f.headings.push_back(r.heading_change);
+                             f.speeds.push_back(r.speed);
+                           }
+                           for (const Circle& c : now) {
+                             f.min_clearance =
+                                 std::min(f.min_clearance, (p - c.centre).norm() - c.radius);
+                           }
+                         });
   return f;
 }
 
@@ -450,10 +385,10 @@ TEST(VelocityObstacle, DecideDoesNotAllocateOnceWarm) {
   uav::VelocityObstacleAvoider a;
   (void)a.decide(situation({0, 0}, 0.0, dets));
   const uav::Situation s = situation({1, 2}, 0.1, dets);
-  const long before = g_allocations.load();
+  const long before = uav_test::allocations();
   double sum = 0.0;
   for (int k = 0; k < 50; ++k) sum += a.decide(s).heading_change;
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(uav_test::allocations(), before);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

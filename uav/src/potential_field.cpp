@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include "carrot.hpp"
+
 namespace uav {
 namespace {
 
@@ -101,13 +103,7 @@ AvoidanceDecision PotentialFieldAvoider::decide(const Situation& s) {
   const PotentialFieldParams& p = params_;
   const Vec2 course_dir(std::cos(s.course), std::sin(s.course));
   const Vec2 course_left(-course_dir.y(), course_dir.x());
-  const double tangent_norm = s.path_tangent.norm();
-  const Vec2 tangent = std::isfinite(tangent_norm) && tangent_norm > 0.0
-                           ? Vec2(s.path_tangent / tangent_norm)
-                           : course_dir;
-  const Vec2 to_carrot = s.path_point + p.carrot_distance * tangent - s.position;
-  const double carrot_norm = to_carrot.norm();
-  const Vec2 toward = carrot_norm > 0.0 ? Vec2(to_carrot / carrot_norm) : tangent;
+  const Vec2 toward = detail::toward_carrot(s, p.carrot_distance);
   const double path_speed = std::max(s.path_speed, 0.0);
   const Vec2 desired = path_speed * toward;
   const double speed_ref = std::max(path_speed, 1.0);

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include "carrot.hpp"
+
 namespace uav {
 namespace {
 
@@ -222,13 +224,7 @@ AvoidanceDecision VelocityObstacleAvoider::decide(const Situation& s) {
   // Preferred velocity, in the course frame (x along the course) and in the world frame.
   const double cs = std::cos(s.course);
   const double sn = std::sin(s.course);
-  const double tangent_norm = s.path_tangent.norm();
-  const Vec2 tangent = std::isfinite(tangent_norm) && tangent_norm > 0.0
-                           ? Vec2(s.path_tangent / tangent_norm)
-                           : Vec2(cs, sn);
-  const Vec2 to_carrot = s.path_point + p.carrot_distance * tangent - s.position;
-  const double carrot_norm = to_carrot.norm();
-  const Vec2 toward = carrot_norm > 0.0 ? Vec2(to_carrot / carrot_norm) : tangent;
+  const Vec2 toward = detail::toward_carrot(s, p.carrot_distance);
   const double path_speed = std::max(s.path_speed, 0.0);
   const Vec2 preferred = path_speed * toward;
   const Vec2 preferred_course(cs * preferred.x() + sn * preferred.y(),
