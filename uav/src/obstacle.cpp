@@ -156,7 +156,8 @@ double motion_speed(const MotionSpec& motion) noexcept {
       motion);
 }
 
-void validate(const ObstacleSpec& spec, std::string_view where) {
+void ObstacleSpec::validate(std::string_view where) const {
+  const ObstacleSpec& spec = *this;
   using detail::fail;
   if (!detail::finite(spec.position)) {
     fail(where, "/position", "position is not finite, got " + detail::str(spec.position));
@@ -202,7 +203,7 @@ void validate(const ObstacleSpec& spec, std::string_view where) {
 }
 
 Obstacle::Obstacle(ObstacleSpec spec, std::string_view where) : spec_(std::move(spec)) {
-  validate(spec_, where);
+  spec_.validate(where);
   if (const auto* c = std::get_if<CircleShape>(&spec_.shape)) {
     radius_ = c->radius;
     bounding_radius_ = c->radius;

@@ -63,7 +63,7 @@ void coordinate(const std::string& pointer, const Vec2& p) {
 
 /// Magnitude limits beyond the obstacle's own validation (which checks finiteness and shape).
 void validate_obstacle(const ObstacleSpec& o, const std::string& where) {
-  uav::validate(o, where);
+  o.validate(where);
   coordinate(where + "/position", o.position);
   if (const auto* c = std::get_if<CircleShape>(&o.shape); c && c->radius > k_max_size) {
     bad(where + "/shape/radius", "must be at most 1e7 ft", c->radius);
@@ -134,7 +134,7 @@ void ScenarioSpec::validate() const {
   if (tracker.limits.speed_max > k_max_speed) {
     bad("/tracker/speed_max", "must be at most 1e5 ft/s", tracker.limits.speed_max);
   }
-  uav::validate(sensor, "/sensor");
+  sensor.validate("/sensor");
   avoider.validate("/avoider");
   if (avoider_kind == AvoiderKind::potential_field) {
     potential_field.validate("/avoider/potential_field");

@@ -240,7 +240,8 @@ Silhouette silhouette(const Obstacle& obstacle, const Vec2& origin, const Vec2& 
 }  // namespace
 }  // namespace detail
 
-void validate(const SensorSpec& spec, std::string_view where) {
+void SensorSpec::validate(std::string_view where) const {
+  const SensorSpec& spec = *this;
   auto fail = [&](std::string_view key, const std::string& what) {
     throw Error(std::string(where) + std::string(key) + ": " + what);
   };
@@ -262,7 +263,7 @@ void validate(const SensorSpec& spec, std::string_view where) {
 }
 
 Sensor::Sensor(const SensorSpec& spec, std::string_view where) : spec_(spec) {
-  validate(spec_, where);
+  spec_.validate(where);
   reseed(spec_.seed);
 }
 

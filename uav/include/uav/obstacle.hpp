@@ -82,11 +82,10 @@ struct ObstacleSpec {
   MotionSpec motion = StaticMotion{};
   Vec2 position = Vec2::Zero();  ///< initial position (of the frame origin), feet
   double heading = 0.0;          ///< initial heading, rad, counter-clockwise from east
+  /// Throws `uav::Error` if invalid; `where` prefixes the messages
+  /// (e.g. `/obstacles/2` gives `/obstacles/2/shape/vertices: ...`).
+  void validate(std::string_view where = "obstacle") const;
 };
-
-/// Throws `uav::Error` if `spec` is invalid; `where` prefixes the messages
-/// (e.g. `/obstacles/2` gives `/obstacles/2/shape/vertices: ...`).
-void validate(const ObstacleSpec& spec, std::string_view where = "obstacle");
 
 /// An obstacle: its spec plus its moving state (pose and velocity), with the
 /// world-frame geometry of its current pose.

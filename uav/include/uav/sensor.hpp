@@ -25,11 +25,10 @@ struct SensorSpec {
   double range_noise_sd = 0.0;              ///< feet, >= 0 (0: no noise on d)
   double bearing_noise_sd = 0.0;            ///< rad, >= 0 (0: no noise on alpha)
   std::uint64_t seed = 1;                   ///< seed of the noise generator
+  /// Throws `uav::Error` if invalid; `where` prefixes the messages
+  /// (e.g. `/sensor` gives `/sensor/range: ...`).
+  void validate(std::string_view where = "sensor") const;
 };
-
-/// Throws `uav::Error` if `spec` is invalid; `where` prefixes the messages
-/// (e.g. `/sensor` gives `/sensor/range: ...`).
-void validate(const SensorSpec& spec, std::string_view where = "sensor");
 
 /// One obstacle seen by the sensor.
 struct Detection {
