@@ -1,6 +1,8 @@
 // The scenario loader: a shipped file read field by field, the JSON round trip, and bad files
 // rejected with the source name, the JSON pointer and the value.
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -246,7 +248,8 @@ TEST(Scenario, NameDefaultsToTheFileStem) {
 }
 
 TEST(Scenario, SaveThenLoadGivesTheSpecBack) {
-  const auto dir = std::filesystem::temp_directory_path() / "fuzzynav_scenario_save_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fuzzynav_scenario_save_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const uav::ScenarioSpec s = uav::load_scenario(k_scenarios / "fig9c.json");
