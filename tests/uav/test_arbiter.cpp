@@ -35,6 +35,9 @@ Detection seen(double d, double alpha, double right, double left, Vec2 velocity 
   det.alpha = alpha;
   det.right_alpha = right;
   det.left_alpha = left;
+  // The edge points at distance d (the UAV at the origin, course 0).
+  det.right_point = d * Vec2(std::cos(right), std::sin(right));
+  det.left_point = d * Vec2(std::cos(left), std::sin(left));
   det.velocity = velocity;
   return det;
 }
@@ -108,13 +111,13 @@ TEST(RelativeView, AheadIsAnOverlapWithTheBand) {
 
 class ArbiterTest : public ::testing::Test {
  protected:
-  uav::AvoiderParams params;  // defaults: engage 150, release 175, 1 s, hold 40, gap 25
+  uav::AvoiderParams params;  // defaults: engage 150, release 175, 0.3 s, hold 40, gap 25
   double tolerance = 5.0;
 
   // One sweep at step k (t = k dt).
   static Mode step(uav::Arbiter& a, int k, const std::vector<Detection>& dets,
                    double cross_track = 30.0, Vec2 own = k_east) {
-    return a.update(k * k_dt, dets, own, 0.0, cross_track);
+    return a.update(k * k_dt, dets, Vec2::Zero(), own, 0.0, cross_track);
   }
   // An obstacle dead ahead at distance d: engages from track.
   static std::vector<Detection> ahead(double d) { return {seen(d, 0.0, -0.2, 0.2)}; }
@@ -175,6 +178,7 @@ TEST_F(ArbiterTest, WithinTheClearanceEverythingIsAThreat) {
 // Once avoiding, an obstacle within hold_distance keeps control whatever its bearing; once it
 // is beyond, the release comes release_time after the first clear sweep.
 TEST_F(ArbiterTest, DoesNotReleaseWithinHoldDistanceEvenOffCourse) {
+  params.release_time = 1.0;
   uav::Arbiter a(params, tolerance);
   ASSERT_EQ(step(a, 0, ahead(100.0)), Mode::avoid);
   // Abeam at 30 ft (< hold 40): margin asin(25/30) = 0.985, silhouette [1.4, 1.8]: no threat.
@@ -192,6 +196,7 @@ TEST_F(ArbiterTest, DoesNotReleaseWithinHoldDistanceEvenOffCourse) {
 
 TEST_F(ArbiterTest, HoldDistanceZeroHoldsNothing) {
   params.hold_distance = 0.0;
+  params.release_time = 1.0;
   uav::Arbiter a(params, tolerance);
   ASSERT_EQ(step(a, 0, ahead(100.0)), Mode::avoid);
   // Abeam at 30 ft, off the course (as above): released 1 s after the first such sweep.

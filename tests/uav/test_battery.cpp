@@ -391,14 +391,19 @@ TEST(Battery, SummarizeCountsAndMedians) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// A small battery: 50 layouts per kind, the fuzzy avoider with default settings, no collision.
+// A small battery, the fuzzy avoider with default settings: 50 layouts of each static kind
+// with no collision; 200 moving and 200 hostile ones (all in the target class) with at most
+// 0.5 % colliding, the target for them (docs/uav-battery.md).
 
 class SmallBattery : public ::testing::TestWithParam<KindModel> {};
 
 TEST_P(SmallBattery, NoCollision) {
   const auto [kind, model] = GetParam();
+  const bool movers = kind == LayoutKind::moving || kind == LayoutKind::hostile;
+  const std::size_t count = movers ? 200 : 50;
+  const std::size_t allowed = movers ? count / 200 : 0;  // 0.5 %
   std::vector<ScenarioSpec> specs;
-  for (std::size_t i = 0; i < 50; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     specs.push_back(uav::generate_layout(kind, seed(), i, model, k_rules));
   }
   const uav::Avoider policy = uav::Avoider::load(k_rules);
@@ -408,8 +413,10 @@ TEST_P(SmallBattery, NoCollision) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     ptrs.push_back(&runs[i]);
     const uav::Metrics& m = runs[i].metrics;
-    EXPECT_FALSE(m.collision) << specs[i].name << ": collision, min clearance " << m.min_clearance
-                              << " ft";
+    if (m.collision) {
+      std::cout << "[ battery  ] " << specs[i].name << ": collision, min clearance "
+                << m.min_clearance << " ft\n";
+    }
     // Not asserted (the targets speak of collisions here), listed for whoever reads the log.
     if (!runs[i].passed) {
       std::cout << "[ battery  ] " << specs[i].name << " does not pass: min clearance "
@@ -418,7 +425,8 @@ TEST_P(SmallBattery, NoCollision) {
     }
   }
   const uav::BatterySummary s = uav::summarize(ptrs);
-  EXPECT_EQ(s.collisions, 0u);
+  EXPECT_LE(s.collisions, allowed) << label(kind, model);
+  for (const uav::BatteryRun& run : runs) EXPECT_TRUE(run.in_target_class);
   std::cout << "[ battery  ] " << label(kind, model) << ": " << s.runs << " runs, " << s.collisions
             << " collisions, " << s.clearance_violations << " below the safety radius, "
             << s.arrivals << " arrived, " << s.not_rejoined << " not rejoined, " << s.passed

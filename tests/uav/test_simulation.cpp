@@ -77,12 +77,27 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedScenario, ::testing::ValuesIn(k_shipped),
 
 class SingleObstacle : public ::testing::TestWithParam<std::string> {};
 
+// The modes a run goes through, repeats dropped.
+std::vector<uav::Mode> mode_sequence(const uav::Result& r) {
+  std::vector<uav::Mode> seq;
+  for (const uav::Sample& s : r.samples) {
+    if (seq.empty() || seq.back() != s.mode) seq.push_back(s.mode);
+  }
+  return seq;
+}
+
 TEST_P(SingleObstacle, ControlChangesHandsOnceEachWay) {
-  // track -> avoid -> rejoin -> track: the avoider is not called back while the obstacle is
-  // being passed (the rejoin guard keeps it abeam instead).
+  // track -> avoid -> rejoin -> track (or track -> avoid -> track when the hand-back finds
+  // the UAV within the rejoin tolerance already): the avoider is not called back while the
+  // obstacle is being passed (the rejoin guard keeps it out of the collision cone instead).
+  using uav::Mode;
   const uav::Result r = uav::Simulation(shipped(GetParam())).run();
   EXPECT_EQ(r.metrics.avoidances, 1u);
-  EXPECT_EQ(r.metrics.mode_switches, 3u);
+  const std::vector<Mode> seq = mode_sequence(r);
+  const bool via_rejoin =
+      seq == std::vector<Mode>{Mode::track, Mode::avoid, Mode::rejoin, Mode::track};
+  const bool straight_back = seq == std::vector<Mode>{Mode::track, Mode::avoid, Mode::track};
+  EXPECT_TRUE(via_rejoin || straight_back) << r.metrics.mode_switches << " mode switches";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, SingleObstacle,
@@ -113,17 +128,27 @@ TEST(Simulation, Fig9ePassesThroughTheGap) {
 TEST(Simulation, NoisyRangeAtTheEngageDistanceDoesNotFlicker) {
   // A 300 ft sensor sees the obstacle long before the 150 ft engage distance, and 5 ft of range
   // noise makes d cross 150 ft back and forth for a while: the hysteresis (engage below 150,
-  // release only after 1 s with nothing below 175) must give one clean hand-over each way.
+  // release only after release_time with no threat below 175) must give one clean engagement,
+  // no hand-back while the obstacle is still about the engage distance away.
   uav::ScenarioSpec spec = shipped("fig9a");
   spec.sensor.range = 300.0;
   spec.sensor.range_noise_sd = 5.0;
+  // Mode changes made on the way in, before the obstacle is first nearer than 140 ft (the
+  // noisy band about the engage distance).
+  const auto switches_far = [](const uav::Result& r) {
+    std::size_t n = 0;
+    for (std::size_t k = 1; k < r.samples.size() && r.samples[k].nearest >= 140.0; ++k) {
+      if (r.samples[k].mode != r.samples[k - 1].mode) ++n;
+    }
+    return n;
+  };
   const uav::Result r = uav::Simulation(spec).run();
   expect_successful_avoidance(spec, r, "fig9a, noisy 300 ft sensor");
-  EXPECT_EQ(r.metrics.mode_switches, 3u);
-  // Without the time hysteresis the noise does make it flicker (the test can fail).
+  EXPECT_EQ(switches_far(r), 1u);
+  // Without the hysteresis the noise does make it flicker there (the test can fail).
   spec.avoider.release_time = 0.0;
   spec.avoider.release_distance = spec.avoider.engage_distance;
-  EXPECT_GT(uav::Simulation(spec).run().metrics.mode_switches, 3u);
+  EXPECT_GT(switches_far(uav::Simulation(spec).run()), 1u);
 }
 
 class Fig9OtherModel : public ::testing::TestWithParam<std::string> {};

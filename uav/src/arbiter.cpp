@@ -19,10 +19,11 @@ const char* to_string(Mode mode) noexcept {
   return "track";
 }
 
-Mode Arbiter::update(double t, std::span<const Detection> detections, const Vec2& own_velocity,
-                     double course, double cross_track) noexcept {
+Mode Arbiter::update(double t, std::span<const Detection> detections, const Vec2& position,
+                     const Vec2& own_velocity, double course, double cross_track) noexcept {
   // A threat is an obstacle on a collision course: the relative velocity's direction (bearing
-  // 0 of the view) inside its silhouette widened by the clearance seen at its distance.
+  // 0 of the view) inside its collision cone (the silhouette, each edge widened by the
+  // clearance seen at that edge point's distance); or any obstacle within the clearance.
   double nearest_threat = std::numeric_limits<double>::infinity();
   double nearest_any = std::numeric_limits<double>::infinity();
   // Hysteresis: while rejoining, the tracker's guard keeps the course out of the full cone,
@@ -30,10 +31,8 @@ Mode Arbiter::update(double t, std::span<const Detection> detections, const Vec2
   const double clearance =
       mode_ == Mode::rejoin ? 0.5 * params_.gap_clearance : params_.gap_clearance;
   for (const Detection& d : detections) {
-    const RelativeView view = relative_view(d, own_velocity, course);
-    const double margin =
-        d.d <= clearance ? std::numbers::pi : std::asin(std::min(1.0, clearance / d.d));
-    if (view.right - margin < 0.0 && view.left + margin > 0.0) {
+    if (d.d <= clearance ||
+        collision_cone(d, position, own_velocity, course, clearance).contains(0.0)) {
       nearest_threat = std::min(nearest_threat, d.d);
     }
     nearest_any = std::min(nearest_any, d.d);

@@ -1,6 +1,7 @@
 #include <uav/avoidance.hpp>
 
 #include <cmath>
+#include <numbers>
 
 namespace uav {
 
@@ -17,6 +18,16 @@ RelativeView relative_view(const Detection& detection, const Vec2& own_velocity,
   // The silhouette keeps its unwrapped offsets from the nearest point.
   return {alpha, alpha + (detection.left_alpha - detection.alpha),
           alpha + (detection.right_alpha - detection.alpha)};
+}
+
+CollisionCone collision_cone(const Detection& detection, const Vec2& position,
+                             const Vec2& own_velocity, double course, double clearance) noexcept {
+  const auto widening = [clearance](double r) {
+    return r <= clearance ? std::numbers::pi / 2.0 : std::asin(clearance / r);
+  };
+  const RelativeView v = relative_view(detection, own_velocity, course);
+  return {v.right - widening((detection.right_point - position).norm()),
+          v.left + widening((detection.left_point - position).norm())};
 }
 
 }  // namespace uav

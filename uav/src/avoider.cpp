@@ -57,6 +57,12 @@ void AvoiderParams::validate(std::string_view where) const {
         hold_distance <= release_distance)) {
     fail(where, "hold_distance", "must be finite and in [0, release_distance]", hold_distance);
   }
+  if (!(std::isfinite(rejoin_look_ahead) && rejoin_look_ahead >= 0.0)) {
+    fail(where, "rejoin_look_ahead", "must be finite and >= 0", rejoin_look_ahead);
+  }
+  if (!(std::isfinite(rejoin_turn_rate) && rejoin_turn_rate > 0.0)) {
+    fail(where, "rejoin_turn_rate", "must be finite and > 0", rejoin_turn_rate);
+  }
   if (!(head_on_band >= 0.0 && head_on_band <= std::numbers::pi / 4.0)) {
     fail(where, "head_on_band", "must be in [0, pi/4]", head_on_band);
   }

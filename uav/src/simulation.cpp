@@ -337,17 +337,16 @@ Command Simulation::guard(const State& s, const Command& u,
     wanted = wrap_angle(p.theta + std::atan2(p.l * rate, u.speed) - now);
   }
   if (spec_.avoider.aim == AvoiderParams::Aim::silhouette) {
-    // The course must stay out of every near obstacle's collision cone: its silhouette
-    // widened by the clearance seen at its distance. Inside one (or a chain of overlapping
-    // ones), the nearer edge of their union is taken.
-    const double clearance = spec_.avoider.gap_clearance;
+    // The course must stay out of every near obstacle's collision cone: its silhouette, each
+    // edge widened by the clearance seen at that edge point's distance (a course at angle
+    // beta off the line of sight to a point at distance r passes it at r sin beta). Inside one
+    // (or a chain of overlapping ones), the nearer edge of their union is taken.
+    const Vec2 here = position(s);
     auto cone = [&](const Detection& d, double& a, double& b) {
       if (!(d.d < spec_.avoider.engage_distance)) return false;
-      const RelativeView v = relative_view(d, vel, now);
-      const double m =
-          d.d <= clearance ? std::numbers::pi / 2.0 : std::asin(std::min(1.0, clearance / d.d));
-      a = v.right - m;
-      b = v.left + m;
+      const CollisionCone c = collision_cone(d, here, vel, now, spec_.avoider.gap_clearance);
+      a = c.right;
+      b = c.left;
       return std::isfinite(a) && std::isfinite(b);
     };
     double lo = wanted;
@@ -420,6 +419,7 @@ Result Simulation::run() {
   detections.reserve(obstacles.size());
   double t_ref = 0.0;  // where on the path's timetable the reference is
   double last_avoid_speed = spec_.path.speed;
+  double rejoin_course = 0.0;  // the look-ahead rejoin's course reference, slewed
 
   for (std::size_t k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -430,7 +430,7 @@ Result Simulation::run() {
     const PathProjection proj = path_.project(pos);
 
     const Mode before = arbiter.mode();
-    const Mode mode = arbiter.update(t, detections, vel, dir, proj.cross_track);
+    const Mode mode = arbiter.update(t, detections, pos, vel, dir, proj.cross_track);
     if (before == Mode::track && mode == Mode::avoid) {
       result.episodes.push_back({t, t, std::nullopt});  // engaging from rejoin: same episode
     }
@@ -441,7 +441,10 @@ Result Simulation::run() {
       t_ref = proj.time;
       policy_->reset();
     }
-    if (before != Mode::track && mode == Mode::track) result.episodes.back().rejoined = t;
+    if (before != Mode::track && mode == Mode::track) {
+      result.episodes.back().rejoined = t;
+      t_ref = proj.time;  // back on the path: the timetable resumes beside the UAV
+    }
     if (mode == Mode::avoid) result.episodes.back().end = t;
 
     Sample s;
@@ -486,6 +489,28 @@ Result Simulation::run() {
                                    spec_.tracker.singular_radius),
                      unwrapped_heading(state), spec_.tracker.limits);
       }
+    } else if (mode == Mode::rejoin && spec_.avoider.rejoin_look_ahead > 0.0 &&
+               std::none_of(detections.begin(), detections.end(), [](const Detection& d) {
+                 return d.velocity.x() != 0.0 || d.velocity.y() != 0.0;
+               })) {
+      // Rejoin toward the point rejoin_look_ahead ahead on the path (its end at most), at the
+      // path's speed; the guard keeps the course out of the collision cones.
+      const Vec2 to =
+          path_.sample(proj.time + spec_.avoider.rejoin_look_ahead / spec_.path.speed).position -
+          pos;
+      if (before != Mode::rejoin) rejoin_course = dir;
+      const double target = to.squaredNorm() > 0.0 ? std::atan2(to.y(), to.x()) : dir;
+      // The course asked for turns toward the target at rejoin_turn_rate at most: the paper
+      // model's course answers a step at once through its speed channel and would overshoot
+      // into the cone the guard keeps it out of.
+      const double slew = spec_.avoider.rejoin_turn_rate * dt;
+      rejoin_course += std::clamp(wrap_angle(target - rejoin_course), -slew, slew);
+      const double change = wrap_angle(rejoin_course - dir);
+      u = guard(state,
+                saturate(avoid_command(spec_.autopilot, state, {spec_.path.speed, change, 0, true},
+                                       spec_.tracker.singular_radius),
+                         unwrapped_heading(state), spec_.tracker.limits),
+                detections);
     } else {
       u = guard(state, tracker_.command(state, path_.sample(t_ref)), detections);
     }

@@ -22,9 +22,9 @@ enum class Mode : std::uint8_t {
 /// state machine over the sensor's sweeps, with hysteresis in distance and in time.
 ///
 /// With AvoiderParams::Aim::silhouette a *threat* is an obstacle on a collision course: the
-/// direction of the UAV's velocity relative to it lies inside its silhouette widened by
-/// gap_clearance as seen at its distance. With Aim::nearest (the paper's reading) a threat is
-/// a nearest point ahead of the beam.
+/// direction of the UAV's velocity relative to it lies inside its collision_cone() for
+/// gap_clearance (half of it while rejoining), or it is nearer than that clearance. With
+/// Aim::nearest (the paper's reading) a threat is a nearest point ahead of the beam.
 ///
 /// - track -> avoid when a threat is nearer than engage_distance;
 /// - rejoin -> avoid likewise (Aim::nearest: only points within +-pi/4 of the nose; one being
@@ -41,8 +41,10 @@ class Arbiter {
 
   /// One step at time `t`, s; returns the mode now in force (a release and the rejoin may
   /// happen in the same step).
-  Mode update(double t, std::span<const Detection> detections, const Vec2& own_velocity,
-              double course, double cross_track) noexcept;
+  /// The UAV is at `position` (the detections' edge points are measured from it), moving
+  /// with `own_velocity` along `course`, `cross_track` off the path.
+  Mode update(double t, std::span<const Detection> detections, const Vec2& position,
+              const Vec2& own_velocity, double course, double cross_track) noexcept;
   [[nodiscard]] Mode mode() const noexcept { return mode_; }
   /// Back to track mode, nothing remembered.
   void reset() noexcept;

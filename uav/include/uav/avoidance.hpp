@@ -35,6 +35,23 @@ struct RelativeView {
 [[nodiscard]] RelativeView relative_view(const Detection& detection, const Vec2& own_velocity,
                                          double course) noexcept;
 
+/// A detection's collision cone in the frame of its obstacle (bearings as in RelativeView):
+/// the silhouette [right, left] with each edge widened by the angle under which `clearance`
+/// is seen from that edge point, asin(clearance / r) for an edge point at distance r (a
+/// course at angle beta off the line of sight to a point at distance r passes it at
+/// r sin beta), pi/2 once r <= clearance. The UAV, at `position`, is on a collision course
+/// when 0 lies in [right, left].
+struct CollisionCone {
+  double right = 0.0;
+  double left = 0.0;
+  [[nodiscard]] bool contains(double bearing) const noexcept {
+    return right < bearing && bearing < left;
+  }
+};
+[[nodiscard]] CollisionCone collision_cone(const Detection& detection, const Vec2& position,
+                                           const Vec2& own_velocity, double course,
+                                           double clearance) noexcept;
+
 /// Everything an avoider may use at one step: the UAV's own motion, the sensor's sweep and
 /// where the path is. Obstacles are known only through the detections (no avoider sees the
 /// scenario's obstacle list).

@@ -15,7 +15,8 @@ namespace uav {
 
 /// Settings of the avoider and of its hand-over with the tracker (docs/uav.md, "Arbitration").
 /// Class invariant (validate()): 0 < engage_distance <= release_distance, release_time >= 0,
-/// 0 <= hold_distance <= release_distance,
+/// 0 <= hold_distance <= release_distance, rejoin_look_ahead >= 0,
+/// rejoin_turn_rate > 0,
 /// head_on_band in [0, pi/4], weight_floor > 0, escape_speed >= 0, all finite.
 struct AvoiderParams {
   /// The avoider takes control when an obstacle is detected nearer than this, ft.
@@ -23,7 +24,7 @@ struct AvoiderParams {
   /// It hands control back once no obstacle has been detected nearer than this ...
   double release_distance = 175.0;
   /// ... for this long without interruption, s (hysteresis in distance and in time).
-  double release_time = 1.0;
+  double release_time = 0.3;
   /// ... and while any obstacle at all is nearer than this, ft (whatever its bearing: beside a
   /// wall or inside a notch the avoider keeps control). 0 = no such hold.
   double hold_distance = 40.0;
@@ -52,6 +53,13 @@ struct AvoiderParams {
   /// The rules' heading change is multiplied by this before the command is saturated (the
   /// turn authority: 1 = Table 2's singletons as they are), >= 1.
   double turn_gain = 2.0;
+  /// The rejoin after a hand-back, ft: > 0 steers the course toward the point this far ahead
+  /// along the path from the UAV's projection (the path's end at most), at the path's speed,
+  /// through the tracker's guard, while no moving obstacle is in view; 0 (or a moving obstacle
+  /// in view) rejoins with the tracking law, its reference restarted beside the UAV.
+  double rejoin_look_ahead = 150.0;
+  /// ... its course reference turning toward that point at this rate at most, rad/s, > 0.
+  double rejoin_turn_rate = 0.6;
   /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
   void validate(std::string_view where = "avoider") const;
 };
