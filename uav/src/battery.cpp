@@ -445,6 +445,8 @@ void set_avoider(ScenarioSpec& spec, std::string_view name) {
     spec.avoider.aim = AvoiderParams::Aim::nearest;
     spec.avoider.turn_gain = 1.0;
     spec.avoider.hold_distance = 0.0;
+    spec.avoider.release_time = 1.0;       // the hand-back ...
+    spec.avoider.rejoin_look_ahead = 0.0;  // ... and the rejoin of then
   } else if (name == "apf") {
     spec.avoider_kind = AvoiderKind::potential_field;
   } else if (name == "velocity-obstacle") {

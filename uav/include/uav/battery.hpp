@@ -72,7 +72,8 @@ struct BatteryRun {
 
 /// Sets a spec's avoider to the one named: "fuzzy" (the default settings), "apf",
 /// "velocity-obstacle", or "fuzzy-nearest" (the fuzzy avoider as it was before the battery:
-/// Aim::nearest, turn_gain 1, hold_distance 0; docs/uav-battery.md). Throws uav::Error for
+/// Aim::nearest, turn_gain 1, hold_distance 0, release_time 1, rejoin_look_ahead 0;
+/// docs/uav-battery.md). Throws uav::Error for
 /// another name, listing these.
 void set_avoider(ScenarioSpec& spec, std::string_view name);
 
