@@ -128,7 +128,7 @@ struct ParamArgs {
   double engage_distance, release_distance, release_time, hold_distance, head_on_band, weight_floor,
       escape_speed;
   std::string aim;
-  double gap_clearance, side_hysteresis, turn_gain;
+  double gap_clearance, side_hysteresis, turn_gain, rejoin_look_ahead, rejoin_turn_rate;
 
   [[nodiscard]] uav::AvoiderParams params() const {
     uav::AvoiderParams p;
@@ -143,6 +143,8 @@ struct ParamArgs {
     p.gap_clearance = gap_clearance;
     p.side_hysteresis = side_hysteresis;
     p.turn_gain = turn_gain;
+    p.rejoin_look_ahead = rejoin_look_ahead;
+    p.rejoin_turn_rate = rejoin_turn_rate;
     return p;
   }
 };
@@ -153,7 +155,9 @@ py::dict params_dict(const uav::AvoiderParams& p) {
                   "hold_distance"_a = p.hold_distance, "head_on_band"_a = p.head_on_band,
                   "weight_floor"_a = p.weight_floor, "escape_speed"_a = p.escape_speed,
                   "aim"_a = aim_name(p.aim), "gap_clearance"_a = p.gap_clearance,
-                  "side_hysteresis"_a = p.side_hysteresis, "turn_gain"_a = p.turn_gain);
+                  "side_hysteresis"_a = p.side_hysteresis, "turn_gain"_a = p.turn_gain,
+                  "rejoin_look_ahead"_a = p.rejoin_look_ahead,
+                  "rejoin_turn_rate"_a = p.rejoin_turn_rate);
 }
 
 constexpr const char* k_params_doc = R"doc(
@@ -180,6 +184,11 @@ side_hysteresis : float, optional
     silhouette: the other edge must be cheaper by this much turning to switch sides, rad.
 turn_gain : float, optional
     The rules' heading change is multiplied by this (>= 1) before saturation.
+rejoin_look_ahead : float, optional
+    After a hand-back, while no moving obstacle is in view, steer toward the path point this
+    far ahead, ft (0 = the tracking law rejoins; docs/uav.md, "Arbitration").
+rejoin_turn_rate : float, optional
+    How fast that rejoin's course reference may turn, rad/s (> 0).
 )doc";
 
 /// Result's pickle state: the scenario as JSON and every logged number, exactly.
@@ -192,7 +201,7 @@ py::tuple run_state(const Run& r) {
     a(row, 0) = s[i].t;
     a(row, 1) = s[i].position.x();
     a(row, 2) = s[i].position.y();
-    a(row, 3) = s[i].heading;
+    a(row, 3) = s[i].course;
     a(row, 4) = s[i].speed;
     a(row, 5) = static_cast<double>(s[i].mode);
     a(row, 6) = s[i].cross_track;
@@ -236,7 +245,7 @@ Run run_from_state(const py::tuple& state) {
     uav::Sample& x = r.result.samples[static_cast<std::size_t>(i)];
     x.t = a(i, 0);
     x.position = uav::Vec2(a(i, 1), a(i, 2));
-    x.heading = a(i, 3);
+    x.course = a(i, 3);
     x.speed = a(i, 4);
     x.mode = static_cast<uav::Mode>(static_cast<int>(a(i, 5)));
     x.cross_track = a(i, 6);
@@ -359,10 +368,12 @@ Examples
                        double release_distance, double release_time, double hold_distance,
                        double head_on_band, double weight_floor, double escape_speed,
                        const std::string& aim, double gap_clearance, double side_hysteresis,
-                       double turn_gain) {
-             const ParamArgs args{engage_distance, release_distance, release_time, hold_distance,
-                                  head_on_band,    weight_floor,     escape_speed, aim,
-                                  gap_clearance,   side_hysteresis,  turn_gain};
+                       double turn_gain, double rejoin_look_ahead, double rejoin_turn_rate) {
+             const ParamArgs args{
+                 engage_distance, release_distance, release_time, hold_distance,
+                 head_on_band,    weight_floor,     escape_speed, aim,
+                 gap_clearance,   side_hysteresis,  turn_gain,    rejoin_look_ahead,
+                 rejoin_turn_rate};
              return uav::Avoider(engine, args.params());
            }),
            "engine"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
@@ -371,16 +382,20 @@ Examples
            "head_on_band"_a = defaults.head_on_band, "weight_floor"_a = defaults.weight_floor,
            "escape_speed"_a = defaults.escape_speed, "aim"_a = aim_name(defaults.aim),
            "gap_clearance"_a = defaults.gap_clearance,
-           "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain)
+           "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain,
+           "rejoin_look_ahead"_a = defaults.rejoin_look_ahead,
+           "rejoin_turn_rate"_a = defaults.rejoin_turn_rate)
       .def_static(
           "load",
           [](const std::filesystem::path& rulebase, double engage_distance, double release_distance,
              double release_time, double hold_distance, double head_on_band, double weight_floor,
              double escape_speed, const std::string& aim, double gap_clearance,
-             double side_hysteresis, double turn_gain) {
+             double side_hysteresis, double turn_gain, double rejoin_look_ahead,
+             double rejoin_turn_rate) {
             const ParamArgs args{engage_distance, release_distance, release_time, hold_distance,
                                  head_on_band,    weight_floor,     escape_speed, aim,
-                                 gap_clearance,   side_hysteresis,  turn_gain};
+                                 gap_clearance,   side_hysteresis,  turn_gain,    rejoin_look_ahead,
+                                 rejoin_turn_rate};
             return uav::Avoider::load(rulebase, args.params());
           },
           "rulebase"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
@@ -390,6 +405,8 @@ Examples
           "escape_speed"_a = defaults.escape_speed, "aim"_a = aim_name(defaults.aim),
           "gap_clearance"_a = defaults.gap_clearance,
           "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain,
+          "rejoin_look_ahead"_a = defaults.rejoin_look_ahead,
+          "rejoin_turn_rate"_a = defaults.rejoin_turn_rate,
           "Loads the avoider's rulebase (JSON) at `rulebase`; the keywords as for Avoider().")
       .def(
           "command",

@@ -33,6 +33,12 @@ def full_batch_estimate(engine, x, threads):
 def test_sigint_interrupts_a_long_batch(batch, threads):
     tipper = fz.Engine.load(RULES_DIR / "tipper.json")
     estimate = full_batch_estimate(tipper, batch, threads)
+    # A faster machine gets a longer batch (the same rows repeated), so that the signal
+    # always comes early in it.
+    repeat = min(8, max(1, int(np.ceil(6 * DELAY / estimate))))
+    if repeat > 1:
+        batch = np.tile(batch, (repeat, 1))
+        estimate *= repeat
     assert estimate > 4 * DELAY, f"the batch is too short to interrupt ({estimate:.2f} s)"
     timer = threading.Timer(DELAY, os.kill, (os.getpid(), signal.SIGINT))
     start = time.perf_counter()
