@@ -23,6 +23,7 @@ endif()
 add_executable(fuzzynav_bench
   alloc_counter.cpp
   cases.cpp
+  limit.cpp
   bench_inference.cpp
   bench_uav.cpp
   main.cpp

@@ -3,6 +3,8 @@
 //   --accuracy_samples=N         inputs per engine for the errors (default 128)
 //   --reference_resolution=R     samples of the reference centroid (default 1e7)
 //   --accuracy_only              skip the timed benchmarks
+//   --limit_pairs=N              only the engine / hand-written pairs of limit.cpp, N of each
+//                                (run without random interleaving: benchmarks/limit_pairs.py)
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -16,6 +18,7 @@
 
 #include "bench.hpp"
 #include "cases.hpp"
+#include "limit.hpp"
 
 namespace {
 
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   std::size_t samples = 128;
   int reference_resolution = 10'000'000;
   bool accuracy_only = false;
+  int limit_pairs = 0;
   std::vector<char*> rest;
   for (int i = 0; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -49,6 +53,8 @@ int main(int argc, char** argv) {
       reference_resolution = static_cast<int>(std::stod(value));
     } else if (i > 0 && take_flag(arg, "--accuracy_only", value)) {
       accuracy_only = true;
+    } else if (i > 0 && take_flag(arg, "--limit_pairs", value)) {
+      limit_pairs = std::stoi(value);
     } else {
       rest.push_back(argv[i]);
     }
@@ -69,7 +75,10 @@ int main(int argc, char** argv) {
       doc["engines"] = bench::accuracy_report(samples, reference_resolution);
       std::ofstream(accuracy_out) << doc.dump(2) << '\n';
     }
-    if (!accuracy_only) {
+    if (limit_pairs > 0) {
+      bench::register_limit_benchmarks(limit_pairs);
+      benchmark::RunSpecifiedBenchmarks();
+    } else if (!accuracy_only) {
       bench::register_inference_benchmarks();
       bench::register_uav_benchmarks();
       benchmark::RunSpecifiedBenchmarks();
