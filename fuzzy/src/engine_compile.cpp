@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -81,6 +82,97 @@ bool pl_aggregation(SNorm s) {
 }
 
 std::size_t align_up(std::size_t n, std::size_t a) { return (n + a - 1) / a * a; }
+
+// Sparse evaluation (run() with Path::sparse, docs/engine.md): the flat rules of each
+// block grouped by the inputs they read, each group indexed by their terms.
+//
+// Skipping a grouped rule when one of its memberships is 0 is exact: its terms are
+// neither constant, linear nor function (flat), so every membership is in [0, 1] or
+// NaN (heights are in (0, 1], discrete y in [0, 1]); for such arguments every t-norm
+// gives T(a, 0) = 0 or NaN, the fold in strength() stops at that 0 (or carries the NaN
+// on), and the rule's strength, weight * (+-0) or NaN, is never > 0: it activates
+// nothing under any activation method, and fuzzylite's compatibility mode (which fires
+// only at >= 1e-6) agrees. Rules of other forms stay in the block's list of others and
+// are visited every time, in their place in rule order.
+void compile_sparse(Engine::Impl& im) {
+  std::vector<std::uint32_t> input_of_term(im.input_terms.size());
+  for (std::size_t i = 0; i < im.inputs.size(); ++i) {
+    for (std::uint32_t t = im.inputs[i].term_begin; t < im.inputs[i].term_end; ++t) {
+      input_of_term[t] = u32(i);
+    }
+  }
+  im.n_candidates = 0;
+  for (CompiledBlock& b : im.blocks) {
+    // Signature (inputs in antecedent order) -> rules, ascending.
+    std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>> by_signature;
+    std::vector<std::uint32_t> others;
+    for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+      const CompiledRule& rule = im.rules[r];
+      const std::size_t props = (rule.op_end - rule.op_begin + 1) / 2;
+      if (!rule.flat || props > k_max_sparse_positions) {
+        others.push_back(r);
+        continue;
+      }
+      std::vector<std::uint32_t> signature;
+      for (std::uint32_t i = rule.op_begin; i < rule.op_end; i += (i == rule.op_begin ? 1 : 2)) {
+        signature.push_back(input_of_term[im.ops[i].membership]);
+      }
+      by_signature[signature].push_back(r);
+    }
+    b.group_begin = u32(im.sparse_groups.size());
+    for (const auto& [signature, rules] : by_signature) {
+      // One cell per combination of terms: only when that table stays small.
+      std::size_t cells = 1;
+      bool small = true;
+      const std::size_t limit = std::max<std::size_t>(256, 4 * rules.size());
+      for (std::uint32_t in : signature) {
+        cells *= im.inputs[in].term_end - im.inputs[in].term_begin;
+        if (cells > limit) small = false;
+        if (!small) break;
+      }
+      if (!small || cells == 0) {
+        others.insert(others.end(), rules.begin(), rules.end());
+        continue;
+      }
+      SparseGroup g;
+      g.position_begin = u32(im.sparse_positions.size());
+      std::uint32_t stride = 1;
+      for (std::uint32_t in : signature) {
+        im.sparse_positions.push_back({in, stride});
+        stride *= im.inputs[in].term_end - im.inputs[in].term_begin;
+      }
+      g.position_end = u32(im.sparse_positions.size());
+      auto cell_of = [&](std::uint32_t r) {
+        const CompiledRule& rule = im.rules[r];
+        std::size_t cell = 0, k = g.position_begin;
+        for (std::uint32_t i = rule.op_begin; i < rule.op_end;
+             i += (i == rule.op_begin ? 1 : 2), ++k) {
+          const SparsePosition& p = im.sparse_positions[k];
+          cell += (im.ops[i].membership - im.inputs[p.input].term_begin) * std::size_t{p.stride};
+        }
+        return cell;
+      };
+      std::vector<std::uint32_t> count(cells + 1, 0);
+      for (std::uint32_t r : rules) ++count[cell_of(r) + 1];
+      for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+      g.cell_begin = u32(im.sparse_cells.size());
+      const std::uint32_t base = u32(im.sparse_rules.size());
+      for (std::uint32_t c : count) im.sparse_cells.push_back(base + c);
+      im.sparse_rules.resize(base + rules.size());
+      std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
+      for (std::uint32_t r : rules) im.sparse_rules[base + fill[cell_of(r)]++] = r;  // ascending
+      im.sparse_groups.push_back(g);
+    }
+    b.group_end = u32(im.sparse_groups.size());
+    std::sort(others.begin(), others.end());
+    b.other_begin = u32(im.sparse_others.size());
+    im.sparse_others.insert(im.sparse_others.end(), others.begin(), others.end());
+    b.other_end = u32(im.sparse_others.size());
+    if (b.group_end > b.group_begin) {
+      im.n_candidates = std::max<std::size_t>(im.n_candidates, b.rule_end - b.rule_begin);
+    }
+  }
+}
 
 }  // namespace
 
@@ -214,6 +306,8 @@ void compile(Engine::Impl& im) {
     im.blocks[b].rule_end = u32(static_cast<std::size_t>(last - im.rules.begin()));
   }
 
+  compile_sparse(im);
+
   // Scratch sizing.
   std::size_t acts = 0, breakpoints = 0, sweep = 0;
   for (std::size_t o = 0; o < im.outputs.size(); ++o) {
@@ -261,6 +355,8 @@ void compile(Engine::Impl& im) {
   bytes += align_up((im.n_sweep + im.outputs.size()) * sizeof(std::uint32_t), 64);
   bytes += align_up(im.output_terms.size() * sizeof(std::int32_t), 64);
   bytes += align_up(im.n_order * sizeof(std::uint32_t), 64);
+  bytes += align_up(
+      (im.input_terms.size() + im.inputs.size() + im.n_candidates) * sizeof(std::uint32_t), 64);
   im.scratch_bytes = bytes + 64;
 }
 

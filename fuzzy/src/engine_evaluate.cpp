@@ -71,6 +71,11 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
   p += output_terms.size() * sizeof(std::int32_t);
   p = align64(p);
   s.order = reinterpret_cast<std::uint32_t*>(p);
+  p += n_order * sizeof(std::uint32_t);
+  p = align64(p);
+  s.nonzero = reinterpret_cast<std::uint32_t*>(p);
+  s.nonzero_count = s.nonzero + input_terms.size();
+  s.candidates = s.nonzero_count + inputs.size();
   return s;
 }
 
@@ -332,10 +337,58 @@ double strength(const Engine::Impl& im, std::size_t r, bool any_nan, const Scrat
   return w;
 }
 
+// Sparse evaluation: the rules of block `b` that may fire, ascending, into
+// s.candidates; returns their number. A grouped rule may fire only when every one
+// of its memberships is non-zero (engine_compile.cpp says why skipping the others is
+// exact), so only the cells of non-zero terms are visited; the other rules are all
+// candidates.
+std::uint32_t candidates(const Engine::Impl& im, const CompiledBlock& b, Scratch& s) noexcept {
+  std::uint32_t* out = s.candidates;
+  std::uint32_t n = 0;
+  for (std::uint32_t gi = b.group_begin; gi < b.group_end; ++gi) {
+    const SparseGroup& g = im.sparse_groups[gi];
+    const SparsePosition* pos = im.sparse_positions.data() + g.position_begin;
+    const std::uint32_t k = g.position_end - g.position_begin;
+    const std::uint32_t* cells = im.sparse_cells.data() + g.cell_begin;
+    const std::uint32_t* nz[k_max_sparse_positions];
+    std::uint32_t count[k_max_sparse_positions], at[k_max_sparse_positions];
+    bool empty = false;
+    for (std::uint32_t j = 0; j < k; ++j) {
+      nz[j] = s.nonzero + im.inputs[pos[j].input].term_begin;
+      count[j] = s.nonzero_count[pos[j].input];
+      at[j] = 0;
+      empty = empty || count[j] == 0;
+    }
+    if (empty) continue;
+    for (;;) {
+      std::uint32_t cell = 0;
+      for (std::uint32_t j = 0; j < k; ++j) cell += nz[j][at[j]] * pos[j].stride;
+      for (std::uint32_t c = cells[cell]; c < cells[cell + 1]; ++c) out[n++] = im.sparse_rules[c];
+      std::uint32_t j = 0;
+      while (j < k && ++at[j] == count[j]) at[j++] = 0;
+      if (j == k) break;
+    }
+  }
+  for (std::uint32_t i = b.other_begin; i < b.other_end; ++i) out[n++] = im.sparse_others[i];
+  // Rule order: the activations (and so the defuzzifiers' sums) come in the same order
+  // as on the dense path, and a rule reading an output sees what the rules before it did.
+  if (n <= 32) {
+    for (std::uint32_t i = 1; i < n; ++i) {
+      const std::uint32_t r = out[i];
+      std::uint32_t j = i;
+      for (; j > 0 && out[j - 1] > r; --j) out[j] = out[j - 1];
+      out[j] = r;
+    }
+  } else {
+    std::sort(out, out + n);
+  }
+  return n;
+}
+
 }  // namespace
 
 void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s,
-         const double* previous) noexcept {
+         const double* previous, Path path) noexcept {
   const std::size_t n_in = im.inputs.size();
   const std::size_t n_out = im.outputs.size();
   bool any_nan = false;
@@ -351,12 +404,21 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
   }
   for (std::size_t o = 0; o < n_out; ++o) s.values[n_in + o] = k_nan;
   // Function terms of an input may read every input: memberships come after.
+  const bool sparse = path == Path::sparse && !im.sparse_groups.empty();
   for (std::size_t i = 0; i < n_in; ++i) {
     const CompiledInput& ci = im.inputs[i];
     const double x = s.values[i];
     for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
       s.memberships[t] =
           std::isnan(x) ? 0.0 : membership(im.input_terms[t], x, im.pool.data(), s.values);
+    }
+    if (sparse) {
+      std::uint32_t* nz = s.nonzero + ci.term_begin;
+      std::uint32_t n = 0;
+      for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
+        if (s.memberships[t] != 0.0) nz[n++] = t - ci.term_begin;  // NaN counts as non-zero
+      }
+      s.nonzero_count[i] = n;
     }
   }
 
@@ -369,7 +431,26 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
   // rules before it activated. `general` triggers each rule as soon as its
   // strength is known; the other methods choose among the block's rules first.
   for (const CompiledBlock& b : im.blocks) {
-    if (b.activation.kind == Activation::Kind::general) {
+    if (sparse && b.group_end > b.group_begin) {
+      const std::uint32_t n = candidates(im, b, s);
+      if (b.activation.kind == Activation::Kind::general) {
+        for (std::uint32_t k = 0; k < n; ++k) {
+          const std::uint32_t r = s.candidates[k];
+          const double w = strength(im, r, any_nan, s);
+          s.strengths[r] = w;
+          s.activations[r] = w > 0.0 ? w : 0.0;
+          if (w > 0.0) trigger(im, r, w, s);
+        }
+        continue;
+      }
+      // The other methods choose among the rules with a strength > 0: a skipped
+      // rule's strength is never > 0, and 0 stands in for it.
+      for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) s.strengths[r] = 0.0;
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const std::uint32_t r = s.candidates[k];
+        s.strengths[r] = strength(im, r, any_nan, s);
+      }
+    } else if (b.activation.kind == Activation::Kind::general) {
       for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
         const double w = strength(im, r, any_nan, s);
         s.strengths[r] = w;
@@ -377,9 +458,10 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
         if (w > 0.0) trigger(im, r, w, s);
       }
       continue;
-    }
-    for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
-      s.strengths[r] = strength(im, r, any_nan, s);
+    } else {
+      for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+        s.strengths[r] = strength(im, r, any_nan, s);
+      }
     }
     if (im.fuzzylite && (b.activation.kind == Activation::Kind::highest ||
                          b.activation.kind == Activation::Kind::lowest)) {

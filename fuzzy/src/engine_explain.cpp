@@ -33,7 +33,8 @@ Explanation Engine::explain(std::span<const double> inputs, std::size_t samples)
   detail::Scratch s = im.carve(buffer.data());
   Explanation ex;
   ex.outputs.resize(im.outputs.size());
-  detail::run(im, inputs.data(), ex.outputs.data(), s);
+  // The dense path: every rule's strength and activation are reported.
+  detail::run(im, inputs.data(), ex.outputs.data(), s, nullptr, detail::Path::dense);
 
   ex.inputs.assign(s.values, s.values + im.inputs.size());
   for (std::size_t i = 0; i < im.inputs.size(); ++i) {

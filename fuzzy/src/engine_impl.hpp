@@ -63,7 +63,30 @@ struct CompiledBlock {
   TNorm implication = TNorm::minimum;
   Activation activation;
   std::uint32_t rule_begin = 0, rule_end = 0;
+  /// Sparse evaluation (run() with Path::sparse): the block's groups
+  /// (Impl::sparse_groups) and the rules in none of them (Impl::sparse_others,
+  /// ascending). No groups: the block is evaluated densely.
+  std::uint32_t group_begin = 0, group_end = 0;
+  std::uint32_t other_begin = 0, other_end = 0;
 };
+
+/// Flat rules of one block whose antecedents read the same inputs in the same
+/// order (a rule table's cells, or any such conjunctions), indexed by their
+/// terms: cell = sum over positions of (term within its input) * stride. The
+/// rules of cell c are Impl::sparse_rules[sparse_cells[cell_begin + c] ..
+/// sparse_cells[cell_begin + c + 1]), ascending. Only rules that cannot fire when
+/// one of their memberships is 0 are grouped (see engine_compile.cpp).
+struct SparseGroup {
+  std::uint32_t position_begin = 0, position_end = 0;  ///< into Impl::sparse_positions
+  std::uint32_t cell_begin = 0;                        ///< into Impl::sparse_cells
+};
+
+struct SparsePosition {
+  std::uint32_t input = 0;
+  std::uint32_t stride = 0;
+};
+/// The most propositions of a grouped rule.
+inline constexpr std::size_t k_max_sparse_positions = 8;
 
 struct CompiledInput {
   double min = 0.0, max = 1.0;
@@ -110,7 +133,18 @@ struct Scratch {
   std::int32_t* slots = nullptr;    ///< [output term] merge slots
   /// fuzzylite's highest/lowest (Compatibility::fuzzylite): the heap of rules.
   std::uint32_t* order = nullptr;
+  /// Sparse evaluation: the terms (index within their input) with a membership
+  /// other than 0, per input at CompiledInput::term_begin, and their number.
+  std::uint32_t* nonzero = nullptr;
+  std::uint32_t* nonzero_count = nullptr;
+  /// Sparse evaluation: the rules of one block to visit, ascending.
+  std::uint32_t* candidates = nullptr;
 };
+
+/// How run() visits the rules. Both give the same outputs, bit for bit;
+/// `dense` also leaves every rule's strength and activation in the scratch
+/// (explain() reads them), `sparse` only those of the rules it visited.
+enum class Path : std::uint8_t { sparse, dense };
 
 }  // namespace fuzzy::detail
 
@@ -138,12 +172,18 @@ struct Engine::Impl {
   std::vector<Hedge> hedges;
   std::vector<std::uint32_t> rule_inputs;
   std::size_t max_stack = 1;
+  std::vector<detail::SparseGroup> sparse_groups;
+  std::vector<detail::SparsePosition> sparse_positions;
+  std::vector<std::uint32_t> sparse_cells;
+  std::vector<std::uint32_t> sparse_rules;
+  std::vector<std::uint32_t> sparse_others;
 
   // Scratch sizes, in elements.
   std::size_t n_activated = 0;
   std::size_t n_breakpoints = 0;
   std::size_t n_sweep = 0;
   std::size_t n_order = 0;  ///< rules of the largest highest/lowest block, under fuzzylite only
+  std::size_t n_candidates = 0;  ///< rules of the largest block with sparse groups
   std::size_t scratch_bytes = 0;
 
   /// Lays the scratch arrays out in `buffer` (scratch_bytes long, 64-aligned).
@@ -169,9 +209,9 @@ std::byte* thread_scratch(std::size_t bytes);
 /// Evaluates `inputs` into `outputs` using scratch `s`; the activations of
 /// each output stay in `s` for explain().
 /// `previous` (may be null) holds the outputs of the caller's previous
-/// evaluation, for `lock_previous` outputs.
+/// evaluation, for `lock_previous` outputs. `path`: see Path.
 void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s,
-         const double* previous = nullptr) noexcept;
+         const double* previous = nullptr, Path path = Path::sparse) noexcept;
 
 /// The aggregated membership of output `o` at x, given its activations.
 double aggregated_membership(const Engine::Impl& im, std::size_t o, std::span<const Activated> acts,

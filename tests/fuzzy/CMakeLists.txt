@@ -20,3 +20,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 # Issue #12: the maximum methods' band, wide ranges, fuzzylite's ties and degrees <= 0.
 fuzzynav_add_test(test_defuzzify_guarantees test_defuzzify_guarantees.cpp LIBS ${libs})
+# Issue #15: the sparse rule path against the dense one, bit for bit (internal form, so
+# fuzzy/src is on the include path; fuzzylite's examples as for tests/interop).
+add_executable(test_sparse test_sparse.cpp)
+fuzzynav_target_options(test_sparse)
+target_link_libraries(test_sparse PRIVATE GTest::gtest GTest::gtest_main ${libs}
+                      nlohmann_json::nlohmann_json)
+target_include_directories(test_sparse PRIVATE "${PROJECT_SOURCE_DIR}/tests"
+                           "${PROJECT_SOURCE_DIR}/fuzzy/src")
+target_compile_definitions(test_sparse PRIVATE
+  FUZZYNAV_RULES_DIR="${PROJECT_SOURCE_DIR}/rules"
+  FUZZYNAV_EXAMPLES_FALLBACK="${PROJECT_BINARY_DIR}/tests/interop/fuzzylite-package/usr/share/doc/fuzzylite/examples")
+gtest_discover_tests(test_sparse DISCOVERY_TIMEOUT 60
+                     PROPERTIES FIXTURES_REQUIRED fuzzylite_examples LABELS unit)

@@ -285,10 +285,12 @@ TEST(Batch, ShortCallStaysOnTheCallingThread) {
 }
 
 TEST(Batch, LongCallStartsHelperThreadsWithTheSameResults) {
-  // About 6561 rules per row: hundreds of microseconds for 300 rows at any speed.
+  // 6561 rules, of which the sparse path visits the 16 or fewer whose four terms are
+  // non-zero (issue #15): about a microsecond a row, milliseconds for 30000 rows at any
+  // speed (300 rows were enough while every rule was visited).
   const fuzzy::Engine e(large_spec());
-  const Eigen::MatrixXd in = random_inputs(300, 4, 0, 1);
-  Eigen::MatrixXd serial(300, 1), two(300, 1);
+  const Eigen::MatrixXd in = random_inputs(30000, 4, 0, 1);
+  Eigen::MatrixXd serial(30000, 1), two(30000, 1);
   e.evaluate_batch(in, serial, 1);
   const long n = allocations_during([&] { e.evaluate_batch(in, two, 2); });
   EXPECT_GT(n, 0);  // a std::thread was started
