@@ -60,6 +60,27 @@ inline double discrete_membership(const double* xy, std::uint32_t count, double 
   return std::clamp(y, std::min(y0, y1), std::max(y0, y1));
 }
 
+/// Triangle and trapezoid at an x that is not NaN: what membership() computes, small
+/// enough to inline where the engine evaluates many terms.
+inline double triangle_membership(const CompiledTerm& t, double x) noexcept {
+  const double h = t.height;
+  const double a = t.p[0], b = t.p[1], c = t.p[2];
+  if (x < a || x > c) return 0.0;
+  if (x == b) return h;
+  if (x < b) return h * ((x - a) / (b - a));
+  return h * ((c - x) / (c - b));
+}
+
+inline double trapezoid_membership(const CompiledTerm& t, double x) noexcept {
+  const double h = t.height;
+  const double a = t.p[0], b = t.p[1], c = t.p[2], d = t.p[3];
+  if (x < a || x > d) return 0.0;
+  if (x < b) return h * std::min(1.0, (x - a) / (b - a));
+  if (x <= c) return h;
+  if (x < d) return h * ((d - x) / (d - c));
+  return 0.0;
+}
+
 inline double membership(const CompiledTerm& t, double x, const double* pool,
                          const double* inputs) noexcept {
   const double h = t.height;
@@ -85,21 +106,10 @@ inline double membership(const CompiledTerm& t, double x, const double* pool,
   if (std::isnan(x)) return x;
 
   switch (t.shape) {
-    case Shape::triangle: {
-      const double a = p[0], b = p[1], c = p[2];
-      if (x < a || x > c) return 0.0;
-      if (x == b) return h;
-      if (x < b) return h * ((x - a) / (b - a));
-      return h * ((c - x) / (c - b));
-    }
-    case Shape::trapezoid: {
-      const double a = p[0], b = p[1], c = p[2], d = p[3];
-      if (x < a || x > d) return 0.0;
-      if (x < b) return h * std::min(1.0, (x - a) / (b - a));
-      if (x <= c) return h;
-      if (x < d) return h * ((d - x) / (d - c));
-      return 0.0;
-    }
+    case Shape::triangle:
+      return triangle_membership(t, x);
+    case Shape::trapezoid:
+      return trapezoid_membership(t, x);
     case Shape::rectangle:
       return (x >= p[0] && x <= p[1]) ? h : 0.0;
     case Shape::ramp: {

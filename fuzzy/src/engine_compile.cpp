@@ -172,6 +172,68 @@ void compile_sparse(Engine::Impl& im) {
       im.n_candidates = std::max<std::size_t>(im.n_candidates, b.rule_end - b.rule_begin);
     }
   }
+
+  // Inputs whose non-zero terms can be found from their supports (CompiledInput).
+  std::vector<bool> read_densely(im.inputs.size(), false);
+  for (const CompiledBlock& b : im.blocks) {
+    const bool grouped = b.group_end > b.group_begin;
+    auto mark = [&](std::uint32_t r) {
+      const CompiledRule& rule = im.rules[r];
+      for (std::uint32_t i = rule.op_begin; i < rule.op_end; ++i) {
+        const RuleOp& op = im.ops[i];
+        if (op.code == RuleOp::proposition && op.membership != k_any &&
+            op.membership != k_disabled) {
+          read_densely[input_of_term[op.membership]] = true;
+        }
+      }
+    };
+    if (!grouped) {
+      for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) mark(r);
+    } else {
+      for (std::uint32_t i = b.other_begin; i < b.other_end; ++i) mark(im.sparse_others[i]);
+    }
+  }
+  for (std::size_t i = 0; i < im.inputs.size(); ++i) {
+    CompiledInput& ci = im.inputs[i];
+    if (read_densely[i] || im.sparse_groups.empty()) continue;
+    std::vector<std::pair<double, double>> support;
+    for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
+      const CompiledTerm& term = im.input_terms[t];
+      if (term.shape == Shape::triangle) {
+        support.emplace_back(term.p[0], term.p[2]);
+      } else if (term.shape == Shape::trapezoid) {
+        support.emplace_back(term.p[0], term.p[3]);
+      } else {
+        break;
+      }
+    }
+    if (support.size() != ci.term_end - ci.term_begin) continue;
+    std::vector<double> points;
+    for (auto [lo, hi] : support) {
+      points.push_back(lo);
+      points.push_back(hi);
+    }
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    const std::size_t n = points.size();
+    ci.by_support = true;
+    ci.point_begin = u32(im.support_points.size());
+    im.support_points.insert(im.support_points.end(), points.begin(), points.end());
+    ci.point_end = u32(im.support_points.size());
+    ci.slot_begin = u32(im.slots.size());
+    for (std::size_t k = 0; k <= 2 * n; ++k) {
+      im.slots.push_back(u32(im.slot_terms.size()));
+      // Slot k: the open interval below point k / 2 (k even) or that point (k odd).
+      for (std::size_t j = 0; j < support.size(); ++j) {
+        const auto [lo, hi] = support[j];
+        const bool meets =
+            k % 2 == 1 ? (lo <= points[k / 2] && points[k / 2] <= hi)
+                       : (k / 2 > 0 && k / 2 < n && lo <= points[k / 2 - 1] && points[k / 2] <= hi);
+        if (meets) im.slot_terms.push_back(u32(j));
+      }
+    }
+    im.slots.push_back(u32(im.slot_terms.size()));
+  }
 }
 
 }  // namespace
@@ -357,6 +419,7 @@ void compile(Engine::Impl& im) {
   bytes += align_up(im.n_order * sizeof(std::uint32_t), 64);
   bytes += align_up(
       (im.input_terms.size() + im.inputs.size() + im.n_candidates) * sizeof(std::uint32_t), 64);
+  bytes += align_up((im.n_candidates + 63) / 64 * sizeof(std::uint64_t), 64);
   im.scratch_bytes = bytes + 64;
 }
 

@@ -5,6 +5,7 @@
 #include <fuzzy/engine.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -76,6 +77,9 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
   s.nonzero = reinterpret_cast<std::uint32_t*>(p);
   s.nonzero_count = s.nonzero + input_terms.size();
   s.candidates = s.nonzero_count + inputs.size();
+  p = reinterpret_cast<std::byte*>(s.candidates + n_candidates);
+  p = align64(p);
+  s.marks = reinterpret_cast<std::uint64_t*>(p);
   return s;
 }
 
@@ -341,10 +345,15 @@ double strength(const Engine::Impl& im, std::size_t r, bool any_nan, const Scrat
 // s.candidates; returns their number. A grouped rule may fire only when every one
 // of its memberships is non-zero (engine_compile.cpp says why skipping the others is
 // exact), so only the cells of non-zero terms are visited; the other rules are all
-// candidates.
+// candidates. Rule order (a bit per rule of the block, read back in order) keeps the
+// activations, and so the defuzzifiers' sums, in the dense path's order, and lets a
+// rule that reads an output see what the rules before it activated.
 std::uint32_t candidates(const Engine::Impl& im, const CompiledBlock& b, Scratch& s) noexcept {
-  std::uint32_t* out = s.candidates;
-  std::uint32_t n = 0;
+  const std::uint32_t lo = b.rule_begin;
+  const std::uint32_t words = (b.rule_end - lo + 63) / 64;
+  std::uint64_t* mark = s.marks;
+  for (std::uint32_t w = 0; w < words; ++w) mark[w] = 0;
+  const auto set = [&](std::uint32_t r) { mark[(r - lo) >> 6] |= 1ull << ((r - lo) & 63); };
   for (std::uint32_t gi = b.group_begin; gi < b.group_end; ++gi) {
     const SparseGroup& g = im.sparse_groups[gi];
     const SparsePosition* pos = im.sparse_positions.data() + g.position_begin;
@@ -363,24 +372,19 @@ std::uint32_t candidates(const Engine::Impl& im, const CompiledBlock& b, Scratch
     for (;;) {
       std::uint32_t cell = 0;
       for (std::uint32_t j = 0; j < k; ++j) cell += nz[j][at[j]] * pos[j].stride;
-      for (std::uint32_t c = cells[cell]; c < cells[cell + 1]; ++c) out[n++] = im.sparse_rules[c];
+      for (std::uint32_t c = cells[cell]; c < cells[cell + 1]; ++c) set(im.sparse_rules[c]);
       std::uint32_t j = 0;
       while (j < k && ++at[j] == count[j]) at[j++] = 0;
       if (j == k) break;
     }
   }
-  for (std::uint32_t i = b.other_begin; i < b.other_end; ++i) out[n++] = im.sparse_others[i];
-  // Rule order: the activations (and so the defuzzifiers' sums) come in the same order
-  // as on the dense path, and a rule reading an output sees what the rules before it did.
-  if (n <= 32) {
-    for (std::uint32_t i = 1; i < n; ++i) {
-      const std::uint32_t r = out[i];
-      std::uint32_t j = i;
-      for (; j > 0 && out[j - 1] > r; --j) out[j] = out[j - 1];
-      out[j] = r;
+  for (std::uint32_t i = b.other_begin; i < b.other_end; ++i) set(im.sparse_others[i]);
+  std::uint32_t* out = s.candidates;
+  std::uint32_t n = 0;
+  for (std::uint32_t w = 0; w < words; ++w) {
+    for (std::uint64_t bits = mark[w]; bits != 0; bits &= bits - 1) {
+      out[n++] = lo + 64 * w + static_cast<std::uint32_t>(std::countr_zero(bits));
     }
-  } else {
-    std::sort(out, out + n);
   }
   return n;
 }
@@ -408,9 +412,42 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
   for (std::size_t i = 0; i < n_in; ++i) {
     const CompiledInput& ci = im.inputs[i];
     const double x = s.values[i];
+    if (sparse && ci.by_support) {
+      // Only the terms whose support holds x; the others are exactly 0 and no rule that
+      // is visited reads them.
+      std::uint32_t* nz = s.nonzero + ci.term_begin;
+      std::uint32_t n = 0;
+      if (!std::isnan(x)) {
+        const double* pts = im.support_points.data() + ci.point_begin;
+        const std::uint32_t np = ci.point_end - ci.point_begin;
+        const auto k = static_cast<std::uint32_t>(std::lower_bound(pts, pts + np, x) - pts);
+        const std::uint32_t slot = 2 * k + (k < np && pts[k] == x ? 1 : 0);
+        const std::uint32_t* sl = im.slots.data() + ci.slot_begin;
+        for (std::uint32_t j = sl[slot]; j < sl[slot + 1]; ++j) {
+          const std::uint32_t local = im.slot_terms[j];
+          const CompiledTerm& term = im.input_terms[ci.term_begin + local];
+          const double m = term.shape == Shape::triangle ? triangle_membership(term, x)
+                                                         : trapezoid_membership(term, x);
+          s.memberships[ci.term_begin + local] = m;
+          if (m != 0.0) nz[n++] = local;
+        }
+      }
+      s.nonzero_count[i] = n;
+      continue;
+    }
     for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
-      s.memberships[t] =
-          std::isnan(x) ? 0.0 : membership(im.input_terms[t], x, im.pool.data(), s.values);
+      const CompiledTerm& term = im.input_terms[t];
+      double m = 0.0;
+      if (std::isnan(x)) {
+        m = 0.0;
+      } else if (term.shape == Shape::triangle) {  // the common shapes inline
+        m = triangle_membership(term, x);
+      } else if (term.shape == Shape::trapezoid) {
+        m = trapezoid_membership(term, x);
+      } else {
+        m = membership(term, x, im.pool.data(), s.values);
+      }
+      s.memberships[t] = m;
     }
     if (sparse) {
       std::uint32_t* nz = s.nonzero + ci.term_begin;

@@ -92,6 +92,15 @@ struct CompiledInput {
   double min = 0.0, max = 1.0;
   bool lock_range = false;
   std::uint32_t term_begin = 0, term_end = 0;  ///< into Impl::input_terms
+  /// Sparse evaluation, when every term is a triangle or a trapezoid (exactly 0 outside
+  /// its closed support) and only grouped rules read them: the sorted support ends
+  /// are Impl::support_points[point_begin, point_end); slot 2i is the open interval
+  /// below point i (2n: above the last), slot 2i + 1 the point itself, and slot k
+  /// lists the terms whose support meets it, Impl::slot_terms[slots[slot_begin + k] ..
+  /// slots[slot_begin + k + 1]). Only those terms' memberships are computed.
+  bool by_support = false;
+  std::uint32_t point_begin = 0, point_end = 0;
+  std::uint32_t slot_begin = 0;
 };
 
 struct CompiledOutput {
@@ -139,6 +148,7 @@ struct Scratch {
   std::uint32_t* nonzero_count = nullptr;
   /// Sparse evaluation: the rules of one block to visit, ascending.
   std::uint32_t* candidates = nullptr;
+  std::uint64_t* marks = nullptr;  ///< a bit per rule of that block
 };
 
 /// How run() visits the rules. Both give the same outputs, bit for bit;
@@ -177,6 +187,9 @@ struct Engine::Impl {
   std::vector<std::uint32_t> sparse_cells;
   std::vector<std::uint32_t> sparse_rules;
   std::vector<std::uint32_t> sparse_others;
+  std::vector<double> support_points;
+  std::vector<std::uint32_t> slots;
+  std::vector<std::uint32_t> slot_terms;
 
   // Scratch sizes, in elements.
   std::size_t n_activated = 0;

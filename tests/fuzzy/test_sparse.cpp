@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -461,7 +462,7 @@ class RandomSpec {
 TEST(Sparse, RandomRulebasesAreBitIdentical) {
   std::mt19937_64 rng(fuzzynav_test::seed(17));
   RandomSpec gen(rng);
-  std::size_t checked = 0, grouped = 0;
+  std::size_t checked = 0, grouped = 0, by_support = 0;
   for (int k = 0; k < 400 && !::testing::Test::HasFailure(); ++k) {
     const nlohmann::json j = gen.make();
     fuzzy::EngineSpec spec;
@@ -474,11 +475,17 @@ TEST(Sparse, RandomRulebasesAreBitIdentical) {
     }
     const Compiled c(spec);
     if (!c.impl().sparse_groups.empty()) ++grouped;
+    for (const auto& in : c.impl().inputs) by_support += in.by_support ? 1 : 0;
     check_engine(spec, "random rulebase " + std::to_string(k) + " " + j.dump(), rng, 60);
     ++checked;
   }
   EXPECT_EQ(checked, 400u);
-  EXPECT_GE(grouped, 300u);  // the sparse path was taken, not only the dense fallback
+  // The sparse path was taken, not only the dense fallback, and non-zero terms were
+  // found from supports for some inputs.
+  EXPECT_GE(grouped, 300u);
+  EXPECT_GE(by_support, 40u);
+  std::printf("%zu of %zu random rulebases grouped, %zu inputs by support\n", grouped, checked,
+              by_support);
 }
 
 }  // namespace
