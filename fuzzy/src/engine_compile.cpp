@@ -289,6 +289,11 @@ void compile(Engine::Impl& im) {
         polyline(im.output_terms.back(), out.min, out.max, im.pool.data(), poly);
         for (auto [x, y] : poly) im.vertices.push_back({x, y});
       }
+      for (std::size_t k = im.slopes.size(); k < im.vertices.size(); ++k) {
+        const bool last = k + 1 == im.vertices.size();
+        const Vertex a = im.vertices[k], b = last ? a : im.vertices[k + 1];
+        im.slopes.push_back(b.x > a.x ? (b.y - a.y) / (b.x - a.x) : 0.0);
+      }
       im.poly_end.push_back(u32(im.vertices.size()));
     }
     co.term_end = u32(im.output_terms.size());
@@ -371,7 +376,7 @@ void compile(Engine::Impl& im) {
   compile_sparse(im);
 
   // Scratch sizing.
-  std::size_t acts = 0, breakpoints = 0, sweep = 0;
+  std::size_t acts = 0, breakpoints = 0, sweep = 0, own = 0;
   for (std::size_t o = 0; o < im.outputs.size(); ++o) {
     CompiledOutput& co = im.outputs[o];
     co.act_offset = u32(acts);
@@ -393,11 +398,13 @@ void compile(Engine::Impl& im) {
                                     ? std::min(2 * sum, 2 * longest * co.act_capacity)
                                     : 2 * longest * co.act_capacity;
       breakpoints = std::max(breakpoints, bound + 4);
+      own = std::max(own, 2 * longest);
       sweep = std::max<std::size_t>(sweep, co.act_capacity);
     }
   }
   im.n_activated = acts;
   im.n_breakpoints = breakpoints;
+  im.n_breakpoints_own = own;
   im.n_sweep = sweep;
   // fuzzylite's highest/lowest order needs a heap of rule indices; every other
   // engine keeps the scratch it had.
@@ -411,7 +418,8 @@ void compile(Engine::Impl& im) {
     }
   }
   const std::size_t doubles = im.inputs.size() + im.outputs.size() + im.input_terms.size() +
-                              2 * im.rules.size() + im.n_breakpoints + 2 * im.n_sweep;
+                              2 * im.rules.size() + im.n_breakpoints + im.n_breakpoints_own +
+                              2 * im.n_sweep;
   std::size_t bytes = align_up(doubles * sizeof(double), 64);
   bytes += align_up(acts * sizeof(Activated), 64);
   bytes += align_up((im.n_sweep + im.outputs.size()) * sizeof(std::uint32_t), 64);

@@ -57,6 +57,7 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
   s.strengths = take_doubles(rules.size());
   s.activations = take_doubles(rules.size());
   s.breakpoints = take_doubles(n_breakpoints);
+  s.breakpoints_own = take_doubles(n_breakpoints_own);
   s.line_left = take_doubles(n_sweep);
   s.line_right = take_doubles(n_sweep);
   p = align64(p);

@@ -129,12 +129,13 @@ struct Activated {
 
 /// Scratch memory of one evaluation, carved from a caller-provided buffer.
 struct Scratch {
-  double* values = nullptr;       ///< clamped inputs, then the outputs computed so far
-  double* memberships = nullptr;  ///< [input term]
-  double* strengths = nullptr;    ///< [rule]
-  double* activations = nullptr;  ///< [rule], 0 when not activated
-  double* breakpoints = nullptr;  ///< piecewise-linear sweep
-  double* line_left = nullptr;    ///< piecewise-linear sweep, per activation
+  double* values = nullptr;           ///< clamped inputs, then the outputs computed so far
+  double* memberships = nullptr;      ///< [input term]
+  double* strengths = nullptr;        ///< [rule]
+  double* activations = nullptr;      ///< [rule], 0 when not activated
+  double* breakpoints = nullptr;      ///< piecewise-linear sweep
+  double* breakpoints_own = nullptr;  ///< piecewise-linear sweep: one activation's
+  double* line_left = nullptr;        ///< piecewise-linear sweep, per activation
   double* line_right = nullptr;
   Activated* activated = nullptr;  ///< per output at CompiledOutput::act_offset
   std::uint32_t* cursors = nullptr;
@@ -174,6 +175,8 @@ struct Engine::Impl {
   std::vector<std::uint8_t> output_term_tsukamoto;  ///< weighted: invert (1) or read value (0)
   std::vector<std::uint32_t> poly_begin, poly_end;  ///< [output term] into vertices
   std::vector<detail::Vertex> vertices;
+  /// [vertex k] (y[k+1] - y[k]) / (x[k+1] - x[k]) where x[k+1] > x[k], else 0.
+  std::vector<double> slopes;
   std::vector<detail::CompiledBlock> blocks;
   std::vector<detail::CompiledRule> rules;
   std::vector<std::string> rule_texts;
@@ -194,6 +197,7 @@ struct Engine::Impl {
   // Scratch sizes, in elements.
   std::size_t n_activated = 0;
   std::size_t n_breakpoints = 0;
+  std::size_t n_breakpoints_own = 0;  ///< the most breakpoints of one activation
   std::size_t n_sweep = 0;
   std::size_t n_order = 0;  ///< rules of the largest highest/lowest block, under fuzzylite only
   std::size_t n_candidates = 0;  ///< rules of the largest block with sparse groups

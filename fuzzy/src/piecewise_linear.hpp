@@ -28,25 +28,36 @@ void sweep_piecewise_linear(const Engine::Impl& im, std::size_t o, std::span<con
   const Vertex* const v = im.vertices.data();
   const std::size_t m = acts.size();
 
-  // 1. Breakpoints.
+  // 1. Breakpoints. Each activation's own are ascending (its vertices, with the crossings
+  // of its degree between them): merged into the sorted list from its end, they give
+  // what sorting all of them gives, without a sort per call. A crossing that rounds
+  // past the next vertex (never seen, not excluded) breaks the order: then sort.
   double* bp = s.breakpoints;
+  double* mine = s.breakpoints_own;
   std::size_t nb = 0;
+  bool sorted = true;
   for (std::size_t j = 0; j < m; ++j) {
     const std::uint32_t b = im.poly_begin[acts[j].term], e = im.poly_end[acts[j].term];
     const double d = acts[j].degree;
     const bool clip = acts[j].implication == TNorm::minimum;
+    std::size_t n = 0;
     for (std::uint32_t k = b; k < e; ++k) {
-      bp[nb++] = v[k].x;
+      mine[n++] = v[k].x;
       if (clip && k + 1 < e) {
         const double y0 = v[k].y - d, y1 = v[k + 1].y - d;
         if ((y0 < 0.0 && y1 > 0.0) || (y0 > 0.0 && y1 < 0.0)) {
-          bp[nb++] = v[k].x + (v[k + 1].x - v[k].x) * (y0 / (y0 - y1));
+          const double x = v[k].x + (v[k + 1].x - v[k].x) * (y0 / (y0 - y1));
+          sorted = sorted && x <= v[k + 1].x;
+          mine[n++] = x;
         }
       }
     }
+    std::size_t i = nb, t = n, to = nb + n;
+    while (t > 0) bp[--to] = (i > 0 && bp[i - 1] > mine[t - 1]) ? bp[--i] : mine[--t];
+    nb += n;
     s.cursors[j] = b;
   }
-  std::sort(bp, bp + nb);
+  if (!sorted) std::sort(bp, bp + nb);
   nb = static_cast<std::size_t>(std::unique(bp, bp + nb) - bp);
 
   const SNorm agg = co.aggregation;
@@ -67,7 +78,7 @@ void sweep_piecewise_linear(const Engine::Impl& im, std::size_t o, std::span<con
       if (a.y <= 0.0 && b.y <= 0.0) continue;
       double l = a.y, r = b.y;
       if (b.x > a.x) {
-        const double slope = (b.y - a.y) / (b.x - a.x);
+        const double slope = im.slopes[c];  // (b.y - a.y) / (b.x - a.x), from compile()
         l = a.y + slope * (xl - a.x);
         r = a.y + slope * (xr - a.x);
       }
