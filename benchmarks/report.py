@@ -232,6 +232,17 @@ def main():
         w(f"| C++ | {python['cpp_s']:.3f} | |")
         w(f"| Python | {python['python_s']:.3f} | {python['ratio']:.2f}× |")
         w("")
+    limit = os.path.join(os.path.dirname(os.path.abspath(sys.argv[1])), "limit.md")
+    if os.path.exists(limit):
+        w("## The limit: the engine against hand-written functions (issue #15)")
+        w("")
+        w("`benchmarks/limit_pairs.py`: `Engine::evaluate` against the hand-specialised functions "
+          "of `benchmarks/limit.cpp` (checked against the engine on every point), adjacent pairs "
+          "in one process, the order alternating, ratio per pair; median and range.")
+        w("")
+        with open(limit, encoding="utf-8") as f:
+            w(f.read().rstrip())
+        w("")
     w("## Targets (issue #6)")
     w("")
     w("| target | measured | |")

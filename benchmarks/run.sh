@@ -79,6 +79,9 @@ if [ "$report_only" = 0 ]; then
       "$build_dir/benchmarks/fuzzynav_bench_python_batch" "$source_dir/rules/tipper.json" \
       "$out/python.json"
   fi
+  # Issue #15's limit: engine / hand-written pairs, after the main run (no interleaving).
+  /usr/bin/python3 "$here/limit_pairs.py" "$bin" --pairs 9 --min-time "$min_time" \
+    >"$out/limit.md"
   load_after="$(load1)"
 
   cpu="$(lscpu | sed -n 's/^Model name: *//p' | head -n1)"
