@@ -5,6 +5,7 @@
 #include <fuzzy/engine.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -56,6 +57,7 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
   s.strengths = take_doubles(rules.size());
   s.activations = take_doubles(rules.size());
   s.breakpoints = take_doubles(n_breakpoints);
+  s.breakpoints_own = take_doubles(n_breakpoints_own);
   s.line_left = take_doubles(n_sweep);
   s.line_right = take_doubles(n_sweep);
   p = align64(p);
@@ -71,6 +73,14 @@ detail::Scratch Engine::Impl::carve(std::byte* buffer) const noexcept {
   p += output_terms.size() * sizeof(std::int32_t);
   p = align64(p);
   s.order = reinterpret_cast<std::uint32_t*>(p);
+  p += n_order * sizeof(std::uint32_t);
+  p = align64(p);
+  s.nonzero = reinterpret_cast<std::uint32_t*>(p);
+  s.nonzero_count = s.nonzero + input_terms.size();
+  s.candidates = s.nonzero_count + inputs.size();
+  p = reinterpret_cast<std::byte*>(s.candidates + n_candidates);
+  p = align64(p);
+  s.marks = reinterpret_cast<std::uint64_t*>(p);
   return s;
 }
 
@@ -332,10 +342,58 @@ double strength(const Engine::Impl& im, std::size_t r, bool any_nan, const Scrat
   return w;
 }
 
+// Sparse evaluation: the rules of block `b` that may fire, ascending, into
+// s.candidates; returns their number. A grouped rule may fire only when every one
+// of its memberships is non-zero (engine_compile.cpp says why skipping the others is
+// exact), so only the cells of non-zero terms are visited; the other rules are all
+// candidates. Rule order (a bit per rule of the block, read back in order) keeps the
+// activations, and so the defuzzifiers' sums, in the dense path's order, and lets a
+// rule that reads an output see what the rules before it activated.
+std::uint32_t candidates(const Engine::Impl& im, const CompiledBlock& b, Scratch& s) noexcept {
+  const std::uint32_t lo = b.rule_begin;
+  const std::uint32_t words = (b.rule_end - lo + 63) / 64;
+  std::uint64_t* mark = s.marks;
+  for (std::uint32_t w = 0; w < words; ++w) mark[w] = 0;
+  const auto set = [&](std::uint32_t r) { mark[(r - lo) >> 6] |= 1ull << ((r - lo) & 63); };
+  for (std::uint32_t gi = b.group_begin; gi < b.group_end; ++gi) {
+    const SparseGroup& g = im.sparse_groups[gi];
+    const SparsePosition* pos = im.sparse_positions.data() + g.position_begin;
+    const std::uint32_t k = g.position_end - g.position_begin;
+    const std::uint32_t* cells = im.sparse_cells.data() + g.cell_begin;
+    const std::uint32_t* nz[k_max_sparse_positions];
+    std::uint32_t count[k_max_sparse_positions], at[k_max_sparse_positions];
+    bool empty = false;
+    for (std::uint32_t j = 0; j < k; ++j) {
+      nz[j] = s.nonzero + im.inputs[pos[j].input].term_begin;
+      count[j] = s.nonzero_count[pos[j].input];
+      at[j] = 0;
+      empty = empty || count[j] == 0;
+    }
+    if (empty) continue;
+    for (;;) {
+      std::uint32_t cell = 0;
+      for (std::uint32_t j = 0; j < k; ++j) cell += nz[j][at[j]] * pos[j].stride;
+      for (std::uint32_t c = cells[cell]; c < cells[cell + 1]; ++c) set(im.sparse_rules[c]);
+      std::uint32_t j = 0;
+      while (j < k && ++at[j] == count[j]) at[j++] = 0;
+      if (j == k) break;
+    }
+  }
+  for (std::uint32_t i = b.other_begin; i < b.other_end; ++i) set(im.sparse_others[i]);
+  std::uint32_t* out = s.candidates;
+  std::uint32_t n = 0;
+  for (std::uint32_t w = 0; w < words; ++w) {
+    for (std::uint64_t bits = mark[w]; bits != 0; bits &= bits - 1) {
+      out[n++] = lo + 64 * w + static_cast<std::uint32_t>(std::countr_zero(bits));
+    }
+  }
+  return n;
+}
+
 }  // namespace
 
 void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch& s,
-         const double* previous) noexcept {
+         const double* previous, Path path) noexcept {
   const std::size_t n_in = im.inputs.size();
   const std::size_t n_out = im.outputs.size();
   bool any_nan = false;
@@ -351,12 +409,54 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
   }
   for (std::size_t o = 0; o < n_out; ++o) s.values[n_in + o] = k_nan;
   // Function terms of an input may read every input: memberships come after.
+  const bool sparse = path == Path::sparse && !im.sparse_groups.empty();
   for (std::size_t i = 0; i < n_in; ++i) {
     const CompiledInput& ci = im.inputs[i];
     const double x = s.values[i];
+    if (sparse && ci.by_support) {
+      // Only the terms whose support holds x; the others are exactly 0 and no rule that
+      // is visited reads them.
+      std::uint32_t* nz = s.nonzero + ci.term_begin;
+      std::uint32_t n = 0;
+      if (!std::isnan(x)) {
+        const double* pts = im.support_points.data() + ci.point_begin;
+        const std::uint32_t np = ci.point_end - ci.point_begin;
+        const auto k = static_cast<std::uint32_t>(std::lower_bound(pts, pts + np, x) - pts);
+        const std::uint32_t slot = 2 * k + (k < np && pts[k] == x ? 1 : 0);
+        const std::uint32_t* sl = im.slots.data() + ci.slot_begin;
+        for (std::uint32_t j = sl[slot]; j < sl[slot + 1]; ++j) {
+          const std::uint32_t local = im.slot_terms[j];
+          const CompiledTerm& term = im.input_terms[ci.term_begin + local];
+          const double m = term.shape == Shape::triangle ? triangle_membership(term, x)
+                                                         : trapezoid_membership(term, x);
+          s.memberships[ci.term_begin + local] = m;
+          if (m != 0.0) nz[n++] = local;
+        }
+      }
+      s.nonzero_count[i] = n;
+      continue;
+    }
     for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
-      s.memberships[t] =
-          std::isnan(x) ? 0.0 : membership(im.input_terms[t], x, im.pool.data(), s.values);
+      const CompiledTerm& term = im.input_terms[t];
+      double m = 0.0;
+      if (std::isnan(x)) {
+        m = 0.0;
+      } else if (term.shape == Shape::triangle) {  // the common shapes inline
+        m = triangle_membership(term, x);
+      } else if (term.shape == Shape::trapezoid) {
+        m = trapezoid_membership(term, x);
+      } else {
+        m = membership(term, x, im.pool.data(), s.values);
+      }
+      s.memberships[t] = m;
+    }
+    if (sparse) {
+      std::uint32_t* nz = s.nonzero + ci.term_begin;
+      std::uint32_t n = 0;
+      for (std::uint32_t t = ci.term_begin; t < ci.term_end; ++t) {
+        if (s.memberships[t] != 0.0) nz[n++] = t - ci.term_begin;  // NaN counts as non-zero
+      }
+      s.nonzero_count[i] = n;
     }
   }
 
@@ -369,7 +469,26 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
   // rules before it activated. `general` triggers each rule as soon as its
   // strength is known; the other methods choose among the block's rules first.
   for (const CompiledBlock& b : im.blocks) {
-    if (b.activation.kind == Activation::Kind::general) {
+    if (sparse && b.group_end > b.group_begin) {
+      const std::uint32_t n = candidates(im, b, s);
+      if (b.activation.kind == Activation::Kind::general) {
+        for (std::uint32_t k = 0; k < n; ++k) {
+          const std::uint32_t r = s.candidates[k];
+          const double w = strength(im, r, any_nan, s);
+          s.strengths[r] = w;
+          s.activations[r] = w > 0.0 ? w : 0.0;
+          if (w > 0.0) trigger(im, r, w, s);
+        }
+        continue;
+      }
+      // The other methods choose among the rules with a strength > 0: a skipped
+      // rule's strength is never > 0, and 0 stands in for it.
+      for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) s.strengths[r] = 0.0;
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const std::uint32_t r = s.candidates[k];
+        s.strengths[r] = strength(im, r, any_nan, s);
+      }
+    } else if (b.activation.kind == Activation::Kind::general) {
       for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
         const double w = strength(im, r, any_nan, s);
         s.strengths[r] = w;
@@ -377,9 +496,10 @@ void run(const Engine::Impl& im, const double* inputs, double* outputs, Scratch&
         if (w > 0.0) trigger(im, r, w, s);
       }
       continue;
-    }
-    for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
-      s.strengths[r] = strength(im, r, any_nan, s);
+    } else {
+      for (std::uint32_t r = b.rule_begin; r < b.rule_end; ++r) {
+        s.strengths[r] = strength(im, r, any_nan, s);
+      }
     }
     if (im.fuzzylite && (b.activation.kind == Activation::Kind::highest ||
                          b.activation.kind == Activation::Kind::lowest)) {
