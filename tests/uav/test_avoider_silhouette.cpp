@@ -32,7 +32,15 @@ constexpr double k_pi = std::numbers::pi;
 constexpr double k_edge = 1e-9;  // the documented "just off the nose" bearing
 const Vec2 k_east(60.0, 0.0);
 
-uav::Avoider make(const AvoiderParams& p = {}) {
+// The geometry tests below check Table 2's turn as the rules give it: without the cut at the
+// collision cone's edge (AvoiderParams::turn_limit_clearance), which has tests of its own.
+AvoiderParams unlimited() {
+  AvoiderParams p;
+  p.turn_limit_clearance = 0.0;
+  return p;
+}
+
+uav::Avoider make(const AvoiderParams& p = unlimited()) {
   return uav::Avoider::load(
       std::filesystem::path(FUZZYNAV_SOURCE_DIR) / "rules" / "uav_avoidance.json", p);
 }
@@ -268,7 +276,7 @@ TEST(AvoiderSilhouette, SideIsRememberedWithHysteresis) {
   a.reset();
   EXPECT_NEAR(decide(-0.1, 0.4), expected_turn(a, 80.0, k_edge), 1e-12);
   // Hysteresis 0: always the cheaper side.
-  AvoiderParams p;
+  AvoiderParams p = unlimited();
   p.side_hysteresis = 0.0;
   uav::Avoider b = make(p);
   const std::vector<Detection> first = {seen(0, 80.0, -0.3, 0.2)};
@@ -299,9 +307,9 @@ TEST(AvoiderSilhouette, MemoryIsPerObstacleAndAGroupInheritsIt) {
 // The turn authority multiplies the rules' heading change (saturation comes later).
 TEST(AvoiderSilhouette, TurnGainScalesTheHeadingChange) {
   const std::vector<Detection> dets = {seen(0, 50.0, -0.5, 0.3), seen(1, 120.0, 0.9, 1.2)};
-  AvoiderParams one;
+  AvoiderParams one = unlimited();
   one.turn_gain = 1.0;
-  AvoiderParams three;
+  AvoiderParams three = unlimited();
   three.turn_gain = 3.0;
   uav::Avoider a = make(one), b = make(three);
   const uav::AvoidanceDecision ra = a.decide(situation(dets));
@@ -347,6 +355,88 @@ TEST(AvoiderSilhouette, TurnGainBoundsAreValidated) {
   AvoiderParams hold;
   hold.hold_distance = hold.release_distance + 1.0;
   EXPECT_THROW(hold.validate(), uav::Error);
+}
+
+// turn_limit_clearance: the turn stops at the edge of the group's collision cone for that
+// clearance, each silhouette edge widened by asin(c / r) at the tangent point's distance r
+// (for a circle of radius R at distance D, r = sqrt(D^2 - R^2)).
+TEST(AvoiderSilhouette, TurnStopsAtTheConeEdge) {
+  AvoiderParams p;
+  ASSERT_EQ(p.turn_limit_clearance, 50.0);  // the documented default
+  uav::Avoider limited = make(p), free = make();
+  // Dead ahead: passed on the right (the tie), Table 2 asks for far more than the cone needs.
+  {
+    const auto dets = sweep({circle({100, 0}, 20)});
+    const Tangents t = tangents({100, 0}, 20);
+    const double edge = t.right - std::asin(50.0 / std::sqrt(100.0 * 100.0 - 20.0 * 20.0));
+    const double table = free.decide(situation(dets)).heading_change;
+    ASSERT_LT(table, edge);  // the rules turn further than the edge: the cut applies
+    EXPECT_NEAR(limited.decide(situation(dets)).heading_change, edge, 1e-12);
+  }
+  // Left of the nose, passed on its right: the same.
+  {
+    limited.reset();
+    free.reset();
+    const Vec2 c(90, 45);
+    const auto dets = sweep({circle(c, 15)});
+    const Tangents t = tangents(c, 15);
+    const double edge = t.right - std::asin(50.0 / std::sqrt(c.squaredNorm() - 15.0 * 15.0));
+    const double table = free.decide(situation(dets)).heading_change;
+    ASSERT_LT(table, edge);
+    ASSERT_LT(edge, 0.0);
+    EXPECT_NEAR(limited.decide(situation(dets)).heading_change, edge, 1e-12);
+  }
+  // A course already clear of the cone: Table 2 still turns away, the cut leaves no turn.
+  {
+    limited.reset();
+    free.reset();
+    const Vec2 c(130, 70);
+    const auto dets = sweep({circle(c, 10)});
+    const Tangents t = tangents(c, 10);
+    const double edge = t.right - std::asin(50.0 / std::sqrt(c.squaredNorm() - 10.0 * 10.0));
+    ASSERT_GT(edge, 0.0);
+    ASSERT_LT(free.decide(situation(dets)).heading_change, 0.0);
+    EXPECT_EQ(limited.decide(situation(dets)).heading_change, 0.0);
+  }
+}
+
+// With a moving obstacle in view the cut is off: the decision is Table 2's.
+TEST(AvoiderSilhouette, TurnLimitIsOffWithAMoverInView) {
+  auto dets = sweep({circle({100, 0}, 20), circle({60, -200}, 10)});
+  ASSERT_GE(dets.size(), 1u);
+  for (Detection& d : dets) {
+    if (d.obstacle == 1) d.velocity = Vec2(0.0, 20.0);
+  }
+  uav::Avoider limited = make(AvoiderParams{}), free = make();
+  const uav::AvoidanceDecision a = limited.decide(situation(dets));
+  const uav::AvoidanceDecision b = free.decide(situation(dets));
+  ASSERT_TRUE(a.valid && b.valid);
+  EXPECT_EQ(a.heading_change, b.heading_change);
+  EXPECT_EQ(a.speed, b.speed);
+  // The same view with both static is cut (the test can fail).
+  for (Detection& d : dets) d.velocity = Vec2::Zero();
+  limited.reset();
+  free.reset();
+  EXPECT_NE(limited.decide(situation(dets)).heading_change,
+            free.decide(situation(dets)).heading_change);
+}
+
+TEST(AvoiderSilhouette, TurnLimitClearanceIsValidated) {
+  for (const double bad :
+       {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    AvoiderParams p;
+    p.turn_limit_clearance = bad;
+    try {
+      p.validate("/avoider");
+      ADD_FAILURE() << "turn_limit_clearance " << bad << " accepted";
+    } catch (const uav::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("/avoider/turn_limit_clearance"), std::string::npos)
+          << e.what();
+    }
+  }
+  AvoiderParams off;
+  off.turn_limit_clearance = 0.0;
+  EXPECT_NO_THROW(off.validate());
 }
 
 // Non-finite readings are skipped: the decision is the one without them; only such readings

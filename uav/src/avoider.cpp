@@ -78,6 +78,9 @@ void AvoiderParams::validate(std::string_view where) const {
   if (!(std::isfinite(turn_gain) && turn_gain >= 1.0 && turn_gain <= 10.0)) {
     fail(where, "turn_gain", "must be in [1, 10]", turn_gain);
   }
+  if (!(std::isfinite(turn_limit_clearance) && turn_limit_clearance >= 0.0)) {
+    fail(where, "turn_limit_clearance", "must be finite and >= 0", turn_limit_clearance);
+  }
   if (!std::isfinite(escape_speed) || escape_speed < 0.0) {
     fail(where, "escape_speed", "must be finite and >= 0", escape_speed);
   }
@@ -250,6 +253,10 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
         group_of_[dets[i].obstacle] = dets[g.first].obstacle;
     }
   }
+  const bool limit_turn = params_.turn_limit_clearance > 0.0 &&
+                          std::none_of(dets.begin(), dets.end(), [](const Detection& d) {
+                            return d.velocity.x() != 0.0 || d.velocity.y() != 0.0;
+                          });
   double speed = std::numeric_limits<double>::infinity();
   double weighted = 0.0;
   double total = 0.0;
@@ -286,9 +293,24 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
                                   : std::clamp(g.right, k_edge, std::numbers::pi);
     const AvoidanceDecision one = command(g.d, alpha);
     if (!one.valid) continue;
+    double change = params_.turn_gain * one.heading_change;
+    if (limit_turn) {
+      // No further than the edge of the group's cone on the chosen side (a course already
+      // clear of it keeps its heading: no turn toward the group).
+      double edge = side > 0 ? -std::numbers::pi : std::numbers::pi;
+      for (const std::size_t i : order_) {
+        const RelativeView& v = views_[i];
+        if (!(v.right >= g.right && v.left <= g.left)) continue;
+        const CollisionCone c = collision_cone(dets[i], here.position, here.velocity, here.course,
+                                               params_.turn_limit_clearance);
+        edge = side > 0 ? std::max(edge, c.left) : std::min(edge, c.right);
+      }
+      if (side > 0 && change > 0.0) change = std::min(change, std::max(edge, 0.0));
+      if (side < 0 && change < 0.0) change = std::max(change, std::min(edge, 0.0));
+    }
     const double w = 1.0 / std::pow(std::max(g.d, params_.weight_floor), 2);
     speed = std::min(speed, g.closing ? std::max(one.speed, params_.escape_speed) : one.speed);
-    weighted += w * one.heading_change;
+    weighted += w * change;
     total += w;
     if (w > heaviest) {
       heaviest = w;
@@ -297,7 +319,7 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
   }
   if (total <= 0.0) return AvoidanceDecision{};
   out.speed = speed;
-  out.heading_change = params_.turn_gain * weighted / total;
+  out.heading_change = weighted / total;
   out.valid = true;
   return out;
 }

@@ -559,11 +559,11 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     r.number(*it, "/sensor", "bearing_noise_sd", s.sensor.bearing_noise_sd);
   }
   if (const auto it = doc.find("avoider"); it != doc.end()) {
-    r.object(
-        *it, "/avoider",
-        {"engage_distance", "release_distance", "release_time", "hold_distance", "head_on_band",
-         "weight_floor", "escape_speed", "aim", "gap_clearance", "side_hysteresis", "turn_gain",
-         "rejoin_look_ahead", "rejoin_turn_rate", "kind", "potential_field", "velocity_obstacle"});
+    r.object(*it, "/avoider",
+             {"engage_distance", "release_distance", "release_time", "hold_distance",
+              "head_on_band", "weight_floor", "escape_speed", "aim", "gap_clearance",
+              "side_hysteresis", "turn_gain", "turn_limit_clearance", "rejoin_look_ahead",
+              "rejoin_turn_rate", "kind", "potential_field", "velocity_obstacle"});
     r.number(*it, "/avoider", "engage_distance", s.avoider.engage_distance);
     r.number(*it, "/avoider", "release_distance", s.avoider.release_distance);
     r.number(*it, "/avoider", "release_time", s.avoider.release_time);
@@ -574,6 +574,7 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     r.number(*it, "/avoider", "gap_clearance", s.avoider.gap_clearance);
     r.number(*it, "/avoider", "side_hysteresis", s.avoider.side_hysteresis);
     r.number(*it, "/avoider", "turn_gain", s.avoider.turn_gain);
+    r.number(*it, "/avoider", "turn_limit_clearance", s.avoider.turn_limit_clearance);
     r.number(*it, "/avoider", "rejoin_look_ahead", s.avoider.rejoin_look_ahead);
     r.number(*it, "/avoider", "rejoin_turn_rate", s.avoider.rejoin_turn_rate);
     if (const auto kind = it->find("kind"); kind != it->end()) {
@@ -782,6 +783,7 @@ std::string scenario_to_json(const ScenarioSpec& s) {
       {"gap_clearance", s.avoider.gap_clearance},
       {"side_hysteresis", s.avoider.side_hysteresis},
       {"turn_gain", s.avoider.turn_gain},
+      {"turn_limit_clearance", s.avoider.turn_limit_clearance},
       {"rejoin_look_ahead", s.avoider.rejoin_look_ahead},
       {"rejoin_turn_rate", s.avoider.rejoin_turn_rate},
       {"kind", to_string(s.avoider_kind)}};

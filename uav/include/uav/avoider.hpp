@@ -16,7 +16,7 @@ namespace uav {
 /// Settings of the avoider and of its hand-over with the tracker (docs/uav.md, "Arbitration").
 /// Class invariant (validate()): 0 < engage_distance <= release_distance, release_time >= 0,
 /// 0 <= hold_distance <= release_distance, rejoin_look_ahead >= 0,
-/// rejoin_turn_rate > 0,
+/// rejoin_turn_rate > 0, turn_limit_clearance >= 0,
 /// head_on_band in [0, pi/4], weight_floor > 0, escape_speed >= 0, all finite.
 struct AvoiderParams {
   /// The avoider takes control when an obstacle is detected nearer than this, ft.
@@ -53,6 +53,12 @@ struct AvoiderParams {
   /// The rules' heading change is multiplied by this before the command is saturated (the
   /// turn authority: 1 = Table 2's singletons as they are), >= 1.
   double turn_gain = 2.0;
+  /// silhouette, while no moving obstacle is in view: the avoider turns no further than needed
+  /// to put the course on the edge of each group's collision cone, its silhouette edges widened
+  /// by this clearance (uav::collision_cone), ft; Table 2 says how hard to turn, the cone how
+  /// far turning still helps. 0 = no limit (Table 2's turn until the edge sits pi/4 off the
+  /// nose). With a mover in view the limit is off: the cone is then one of relative velocity.
+  double turn_limit_clearance = 50.0;
   /// The rejoin after a hand-back, ft: > 0 steers the course toward the point this far ahead
   /// along the path from the UAV's projection (the path's end at most), at the path's speed,
   /// through the tracker's guard, while no moving obstacle is in view; 0 (or a moving obstacle
