@@ -47,5 +47,7 @@ function(fuzzynav_add_test name)
   target_compile_definitions(${name} PRIVATE
     FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZYNAV_RULES_DIR="${PROJECT_SOURCE_DIR}/rules")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  # NO_PRETTY_VALUES: a parameterised test is named by its suite's name generator alone, not
+  # with gtest's "# GetParam() = <bytes>" (heap addresses that change between builds).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS unit)
 endfunction()

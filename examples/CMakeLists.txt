@@ -17,3 +17,18 @@ if(TARGET fuzzynav_uav)
                          PASS_REGULAR_EXPRESSION "fig9a: [0-9]+ samples, collision no")
   endif()
 endif()
+
+# The Python twins of the two examples, against the package the build tree assembles
+# (bindings/). Not in sanitizer builds: an instrumented extension cannot be loaded into an
+# uninstrumented interpreter.
+if(FUZZYNAV_BUILD_TESTS AND TARGET fuzzynav_python AND NOT FUZZYNAV_SANITIZE)
+  set(example_python_env "PYTHONPATH=${FUZZYNAV_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME example_py_tipper
+           COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/tipper.py")
+  add_test(NAME example_py_uav_fig9a
+           COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/uav_fig9a.py")
+  set_tests_properties(example_py_tipper example_py_uav_fig9a PROPERTIES
+                       ENVIRONMENT "${example_python_env}" LABELS python)
+  set_tests_properties(example_py_uav_fig9a PROPERTIES
+                       PASS_REGULAR_EXPRESSION "fig9a: [0-9]+ samples, collision no")
+endif()

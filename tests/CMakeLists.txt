@@ -27,3 +27,11 @@ if(FUZZYNAV_TEST_FORMAT)
   add_test(NAME format.clang_format COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check-format.sh")
   set_tests_properties(format.clang_format PROPERTIES LABELS format)
 endif()
+
+# Every ctest name short and stable (no gtest "# GetParam() = <bytes>" with heap addresses).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME meta.test_names
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/common/check_test_names.py"
+                   "${CMAKE_CTEST_COMMAND}" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(meta.test_names PROPERTIES LABELS unit)
+endif()

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -348,6 +349,18 @@ struct Combo {
   bool smooth;
 };
 
+// "centroid_minimum_maximum" (+ "_smooth"): the test's name says which combination failed.
+std::string combo_name(const ::testing::TestParamInfo<Combo>& info) {
+  const Combo& c = info.param;
+  std::string out = std::string(fuzzy::to_string(c.defuzzifier)) + "_" +
+                    std::string(fuzzy::to_string(c.implication)) + "_" +
+                    std::string(fuzzy::to_string(c.aggregation)) + (c.smooth ? "_smooth" : "");
+  for (char& ch : out) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return out;
+}
+
 class ExactDefuzzifier : public ::testing::TestWithParam<Combo> {};
 
 TEST_P(ExactDefuzzifier, MatchesFineNumericalIntegration) {
@@ -392,7 +405,8 @@ INSTANTIATE_TEST_SUITE_P(
         Combo{Defuzzifier::centroid, TNorm::minimum, SNorm::bounded_sum, false},
         Combo{Defuzzifier::centroid, TNorm::algebraic_product, SNorm::unbounded_sum, false},
         Combo{Defuzzifier::bisector, TNorm::minimum, SNorm::maximum, false},
-        Combo{Defuzzifier::bisector, TNorm::algebraic_product, SNorm::bounded_sum, false}));
+        Combo{Defuzzifier::bisector, TNorm::algebraic_product, SNorm::bounded_sum, false}),
+    combo_name);
 
 // Sets with a gaussian term take the adaptive quadrature path.
 INSTANTIATE_TEST_SUITE_P(
@@ -400,7 +414,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Combo{Defuzzifier::centroid, TNorm::minimum, SNorm::maximum, true},
                       Combo{Defuzzifier::centroid, TNorm::algebraic_product, SNorm::unbounded_sum,
                             true},
-                      Combo{Defuzzifier::bisector, TNorm::minimum, SNorm::maximum, true}));
+                      Combo{Defuzzifier::bisector, TNorm::minimum, SNorm::maximum, true}),
+    combo_name);
 
 TEST(SampledDefuzzifier, ResolutionUsesMidpointSampling) {
   // One triangle (0, 0, 10) fully activated, resolution 4: samples at

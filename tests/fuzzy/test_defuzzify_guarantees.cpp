@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -159,6 +160,21 @@ struct WideRange {
   double lo, hi;
 };
 
+// "lo_m1e100_hi_30": the range in the test's name ('m' for a minus sign, 'p' for a point).
+std::string wide_range_name(const ::testing::TestParamInfo<WideRange>& info) {
+  const auto part = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    std::string out;
+    for (const char* q = buf; *q != '\0'; ++q) {
+      if (*q == '+') continue;
+      out += *q == '.' ? 'p' : *q == '-' ? 'm' : *q;
+    }
+    return out;
+  };
+  return "lo_" + part(info.param.lo) + "_hi_" + part(info.param.hi);
+}
+
 class WideOutputRange : public ::testing::TestWithParam<WideRange> {};
 
 // rules/tipper.json with the tip range widened: the set stays inside [0, 30],
@@ -231,7 +247,8 @@ TEST_P(WideOutputRange, QuadratureAndMaximumOfAGaussian) {
 INSTANTIATE_TEST_SUITE_P(Issue12, WideOutputRange,
                          ::testing::Values(WideRange{0, 30}, WideRange{-1e100, 30},
                                            WideRange{-1e15, 1e15}, WideRange{-1e20, 1e20},
-                                           WideRange{-1e100, 1e100}, WideRange{0, 1e100}));
+                                           WideRange{-1e100, 1e100}, WideRange{0, 1e100}),
+                         wide_range_name);
 
 // ---------------------------------------------------------------------------
 // Item 3: fuzzylite's semantics under compatibility: fuzzylite, fuzzynav's

@@ -28,5 +28,5 @@ add_test(NAME interop.fetch_examples
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/fetch_examples.cmake")
 set_tests_properties(interop.fetch_examples PROPERTIES FIXTURES_SETUP fuzzylite_examples
                                                        LABELS interop)
-gtest_discover_tests(test_conformance DISCOVERY_TIMEOUT 60
+gtest_discover_tests(test_conformance DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                      PROPERTIES FIXTURES_REQUIRED fuzzylite_examples LABELS interop)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <ostream>
@@ -95,6 +96,25 @@ struct CircleCase {
   }
 };
 
+// A test name from a case's numbers: "D100_r30_b0p7_h2p5_fov3p14" ('p' for the point, 'm' for
+// a minus sign), so a failing case is named by what it is.
+std::string circle_case_name(const CircleCase& c) {
+  std::string out;
+  const auto add = [&out](const char* key, double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%s%.3g", key, v);
+    for (const char* q = buf; *q != '\0'; ++q) {
+      out += *q == '.' ? 'p' : *q == '-' ? 'm' : *q;
+    }
+  };
+  add("D", c.distance);
+  add("_r", c.radius);
+  add("_b", c.centre_angle);
+  add("_h", c.heading);
+  add("_fov", c.fov);
+  return out;
+}
+
 class CircleInRange : public ::testing::TestWithParam<CircleCase> {};
 
 // Wholly in range (tangent length <= range): the tangent points, at bearing offsets
@@ -130,7 +150,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // Full field of view, centre behind: the silhouette straddles +-pi
                       // and is unwrapped about alpha (left_alpha > pi).
                       CircleCase{100.0, 30.0, 3.0, 0.0, 2.0 * k_pi},
-                      CircleCase{100.0, 30.0, -3.0, 1.0, 2.0 * k_pi}));
+                      CircleCase{100.0, 30.0, -3.0, 1.0, 2.0 * k_pi}),
+    [](const auto& p) { return circle_case_name(p.param); });
 
 // The field of view decides only whether the obstacle is seen: a circle whose centre is
 // beyond the edge of the field of view still has its full silhouette, while alpha is the
