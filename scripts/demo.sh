@@ -24,9 +24,10 @@ fz() {
 banner "dependencies"
 scripts/install-deps.sh
 
-banner "configure and build (preset release)"
+banner "configure and build (preset release): the two CLIs the demo runs"
 cmake --preset release
-cmake --build --preset release -j"$jobs"
+# Only what the demo needs: the tests (scripts/test.sh) take most of a full build.
+cmake --build --preset release -j"$jobs" --target fuzzy_cli uav_sim
 
 fuzzy=build/release/fuzzy/tools/fuzzy
 uav_sim=build/release/uav/tools/uav-sim
@@ -42,8 +43,10 @@ fz surface rules/tipper.json --x service --y food --output tip --svg out/tipper_
 banner "uav-sim: every scenario in uav/scenarios/ into out/"
 scenarios=(uav/scenarios/*.json)
 printf '$ uav-sim %s --out out --figure ... --check\n\n' "${scenarios[*]}"
+uav_status=0
 "$uav_sim" "${scenarios[@]}" --out out --check \
-  --figure uav_avoidance_v.svg --figure uav_avoidance_dtheta.svg --figure tipper_tip.svg
+  --figure uav_avoidance_v.svg --figure uav_avoidance_dtheta.svg --figure tipper_tip.svg ||
+  uav_status=$?
 echo
 echo "figures: out/NAME/figure.svg; everything on one page: out/index.html"
 
@@ -74,3 +77,17 @@ if [ -f rules/dimmer.json ]; then
 fi
 
 banner "demo done"
+# The pass rule of `uav-sim --check`: no collision, clearance kept, arrived, rejoined.
+passed=$(/usr/bin/python3 - "${scenarios[@]}" <<'PY'
+import json, pathlib, sys
+ok = 0
+for scenario in sys.argv[1:]:
+    metrics = pathlib.Path("out") / pathlib.Path(scenario).stem / "metrics.json"
+    if metrics.is_file():
+        m = json.loads(metrics.read_text())
+        ok += (not m["collision"]) and m["clearance_ok"] and m["arrived"] and m["rejoined"]
+print(ok)
+PY
+)
+echo "${passed}/${#scenarios[@]} scenarios passed --check; open out/index.html"
+exit "$uav_status"
