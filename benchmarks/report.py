@@ -224,13 +224,16 @@ def main():
         w("")
         w(f"`fuzzynav.Engine.evaluate_batch` from Python against `Engine::evaluate_batch` in C++ "
           f"(`python_vs_cpp.py`, `python_batch.cpp`): {python['rows']:,} rows of "
-          f"{os.path.basename(python['rulebase'])}, one thread, best of {python['repeats']} "
-          f"alternating runs, both sides' checksums equal.")
+          f"{os.path.basename(python['rulebase'])}, one thread, {python['pairs']} adjacent "
+          f"pairs (the order alternating, each side the best of {python['inner']} warm calls), "
+          f"both sides' checksums equal; load {python['load_before']:.1f} → "
+          f"{python['load_after']:.1f}.")
         w("")
-        w("| side | seconds | Python / C++ |")
+        w("| side | seconds (median) | Python / C++ per pair: median (range) |")
         w("|---|---:|---:|")
         w(f"| C++ | {python['cpp_s']:.3f} | |")
-        w(f"| Python | {python['python_s']:.3f} | {python['ratio']:.2f}× |")
+        w(f"| Python | {python['python_s']:.3f} | {python['ratio']:.2f}× "
+          f"({python['ratio_min']:.2f}–{python['ratio_max']:.2f}) |")
         w("")
     limit = os.path.join(os.path.dirname(os.path.abspath(sys.argv[1])), "limit.md")
     if os.path.exists(limit):
