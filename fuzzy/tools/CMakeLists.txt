@@ -5,6 +5,7 @@ add_executable(fuzzy_cli
   cli/main.cpp
   cli/common.cpp
   cli/check.cpp
+  cli/codegen.cpp
   cli/eval.cpp
   cli/explain.cpp
   cli/convert.cpp

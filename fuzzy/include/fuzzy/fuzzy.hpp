@@ -1,6 +1,7 @@
 #pragma once
 
 /// Umbrella header: the whole fuzzy engine.
+#include <fuzzy/codegen.hpp>
 #include <fuzzy/engine.hpp>
 #include <fuzzy/engine_spec.hpp>
 #include <fuzzy/error.hpp>

@@ -139,4 +139,7 @@ int run_convert(const std::vector<std::string>& args);
 extern const std::string_view k_surface_usage;
 int run_surface(const std::vector<std::string>& args);
 
+extern const std::string_view k_codegen_usage;
+int run_codegen(const std::vector<std::string>& args);
+
 }  // namespace fuzzy_cli

@@ -36,6 +36,7 @@ constexpr std::string_view k_usage =
     "  convert IN OUT                convert a rulebase between JSON, FLL, FIS and FCL\n"
     "  surface FILE --x IN --y IN --output OUT (--svg PATH | --csv)\n"
     "                                evaluate an output over a grid of two inputs\n"
+    "  codegen FILE --out DIR        write the rulebase as a standalone C function\n"
     "  help [COMMAND]                print this help or a command's help\n"
     "\n"
     "options:\n"
@@ -53,6 +54,7 @@ std::string_view usage_of(std::string_view command) {
   if (command == "check") return k_check_usage;
   if (command == "eval") return k_eval_usage;
   if (command == "explain") return k_explain_usage;
+  if (command == "codegen") return k_codegen_usage;
   return {};
 }
 
@@ -85,6 +87,7 @@ int run(const std::vector<std::string>& args) {
   if (command == "explain") return run_explain(rest);
   if (command == "surface") return run_surface(rest);
   if (command == "convert") return run_convert(rest);
+  if (command == "codegen") return run_codegen(rest);
   if (!command.empty() && command[0] == '-') {
     throw UsageError("unknown option '" + command + "'", k_usage);
   }
