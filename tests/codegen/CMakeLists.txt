@@ -1,0 +1,58 @@
+# Tests of fuzzy::generate_c and `fuzzy codegen` (docs/codegen.md):
+# - test_codegen: the files, names and refusals at the API level;
+# - codegen.rules.<name>: every rulebase in rules/ generated, compiled with the system C
+#   compiler (-std=c99 -pedantic -Wall -Wextra -Werror; under ASan + UBSan in the asan
+#   build), and compared with Engine::evaluate bit for bit on thousands of inputs
+#   (check_codegen.py); outside the sanitizer build also the stated worst-case stack
+#   against -fstack-usage;
+# - codegen.random_<k>: the same for random rulebases of check_codegen.py's generator;
+# - codegen.refuses_<what>: a construct not generated yet is exit 1, a located message and
+#   no file written.
+fuzzynav_add_test(test_codegen test_codegen.cpp LIBS fuzzynav::fuzzy)
+
+if(NOT TARGET fuzzy_cli OR NOT Python3_Interpreter_FOUND)
+  return()
+endif()
+# The generated code is C: the tests need a C compiler (gcc, from build-essential).
+find_program(FUZZYNAV_CODEGEN_CC NAMES cc gcc clang REQUIRED)
+
+set(script "${CMAKE_CURRENT_SOURCE_DIR}/check_codegen.py")
+set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
+set(common --fuzzy "$<TARGET_FILE:fuzzy_cli>" --cc "${FUZZYNAV_CODEGEN_CC}")
+if(FUZZYNAV_SANITIZE)
+  list(APPEND common --cflag=-fsanitize=address,undefined,float-cast-overflow
+       --cflag=-fno-sanitize-recover=all --cflag=-fno-omit-frame-pointer)
+else()
+  list(APPEND common --check-stack)
+endif()
+
+file(GLOB rulebases CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/rules/*.json")
+list(FILTER rulebases EXCLUDE REGEX "rulebase\\.schema\\.json$")
+foreach(rulebase IN LISTS rulebases)
+  get_filename_component(stem "${rulebase}" NAME_WE)
+  add_test(NAME codegen.rules.${stem}
+           COMMAND "${Python3_EXECUTABLE}" "${script}" ${common} --work "${work}/rules"
+                   --rulebase "${rulebase}")
+  set_tests_properties(codegen.rules.${stem} PROPERTIES LABELS codegen)
+endforeach()
+
+# 2 x 20 random rulebases (the seed: FUZZYNAV_SEED, else 16; the second case adds 1).
+foreach(k IN ITEMS 0 1)
+  add_test(NAME codegen.random_${k}
+           COMMAND "${Python3_EXECUTABLE}" "${script}" ${common} --work "${work}/random_${k}"
+                   --random 20 --count 250 --seed-offset ${k})
+  set_tests_properties(codegen.random_${k} PROPERTIES LABELS codegen TIMEOUT 600)
+endforeach()
+
+foreach(case IN ITEMS
+        "function_term|/inputs/0/terms/1: codegen: the function term 'ramp' is not generated yet"
+        "gaussian_centroid|/outputs/0/terms/0: codegen: centroid of the gaussian term 'a'")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 what)
+  list(GET parts 1 expect)
+  add_test(NAME codegen.refuses_${what}
+           COMMAND "${Python3_EXECUTABLE}" "${script}" ${common} --work "${work}/refuse_${what}"
+                   --refuse "${CMAKE_CURRENT_SOURCE_DIR}/data/${what}.json"
+                   --expect "data/${what}.json: ${expect}")
+  set_tests_properties(codegen.refuses_${what} PROPERTIES LABELS codegen)
+endforeach()

@@ -1,0 +1,410 @@
+#!/usr/bin/env python3
+"""The codegen tests: generated C against the engine, bit for bit.
+
+For each rulebase (files given with --rulebase, and --random N rulebases drawn by this
+script's own generator from --seed), this:
+
+1. runs `fuzzy codegen FILE --out DIR --name NAME`;
+2. checks the source: it includes only its header and <math.h>, calls no allocator, and
+   every file-scope `static` is const or a function;
+3. compiles it with `cc -std=c99 -pedantic -Wall -Wextra -Werror` (plus --cflag flags: the
+   sanitizers in the asan build) and links it into checker.c;
+4. with --check-stack, compiles it with -fstack-usage and checks that every frame is bounded
+   and that the frames of all its functions together stay within the worst-case stack the
+   file states (a call chain uses at most all of them: nothing recurses);
+5. evaluates thousands of inputs (random ones over and beyond the ranges, every term
+   parameter and its floating-point neighbours, the range ends, +-inf, NaN) with the
+   checker and with `fuzzy eval FILE --csv` (Engine::evaluate_batch), and requires every
+   output to have the same bits (any NaN matches any NaN).
+
+With --refuse FILE --expect REGEX it checks instead that `fuzzy codegen FILE` exits with
+status 1, says REGEX on stderr and writes nothing.
+
+Exit status 0 when everything matched, 1 otherwise (the first differences are printed).
+"""
+
+import argparse
+import json
+import math
+import os
+import random
+import re
+import struct
+import subprocess
+import sys
+
+CHECKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "checker.c")
+STRICT = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2"]
+
+T_NORMS = ["minimum", "algebraic-product", "bounded-difference", "drastic-product",
+           "einstein-product", "hamacher-product", "nilpotent-minimum"]
+S_NORMS = ["maximum", "algebraic-sum", "bounded-sum", "drastic-sum", "einstein-sum",
+           "hamacher-sum", "nilpotent-maximum", "normalized-sum", "unbounded-sum"]
+HEDGES = ["not", "very", "somewhat", "extremely", "seldom"]
+INPUT_SHAPES = ["triangle", "trapezoid", "rectangle", "ramp", "spike", "cosine", "gaussian",
+                "gaussian-product", "bell", "sigmoid", "sigmoid-difference", "sigmoid-product",
+                "s-shape", "z-shape", "pi-shape", "concave", "binary", "discrete", "constant"]
+PL_SHAPES = ["triangle", "trapezoid", "rectangle", "ramp", "binary", "discrete", "constant"]
+MONOTONIC = ["ramp", "sigmoid", "s-shape", "z-shape", "concave"]
+INTEGRAL = ["centroid", "bisector", "mean-of-maximum", "smallest-of-maximum",
+            "largest-of-maximum"]
+
+
+# ---------------------------------------------------------------- random rulebases
+
+def shape_params(rng, shape, lo, hi, n_inputs):
+    w = hi - lo
+
+    def pts(n):
+        return sorted(round(rng.uniform(lo - 0.1 * w, hi + 0.1 * w), 3) for _ in range(n))
+
+    if shape in ("triangle",):
+        return pts(3)
+    if shape in ("trapezoid", "pi-shape"):
+        return pts(4)
+    if shape == "rectangle":
+        return pts(2)
+    if shape == "ramp":
+        a, b = pts(2)
+        return [b, a] if rng.random() < 0.5 else [a, b]
+    if shape in ("s-shape", "z-shape"):
+        a, b = pts(2)
+        return [a, b if b > a else a + 0.1 * w]
+    if shape in ("spike", "cosine", "gaussian"):
+        return [pts(1)[0], round(rng.uniform(0.05, 0.5) * w, 3)]
+    if shape == "gaussian-product":
+        a, b = pts(2)
+        return [a, round(rng.uniform(0.05, 0.3) * w, 3), b, round(rng.uniform(0.05, 0.3) * w, 3)]
+    if shape == "bell":
+        return [pts(1)[0], round(rng.uniform(0.05, 0.5) * w, 3), round(rng.uniform(0.5, 4), 2)]
+    if shape == "sigmoid":
+        s = round(rng.uniform(2, 20) / w, 4) * (1 if rng.random() < 0.5 else -1)
+        return [pts(1)[0], s]
+    if shape in ("sigmoid-difference", "sigmoid-product"):
+        a, b = pts(2)
+        return [a, round(rng.uniform(2, 20) / w, 4), round(rng.uniform(2, 20) / w, 4), b]
+    if shape == "concave":
+        a, b = pts(2)
+        if a == b:
+            b = a + 0.1 * w
+        return [a, b] if rng.random() < 0.5 else [b, a]
+    if shape == "binary":
+        s = pts(1)[0]
+        return [s, s + (1 if rng.random() < 0.5 else -1)]
+    if shape == "discrete":
+        xs = pts(rng.randint(2, 5))
+        out = []
+        for x in xs:
+            out += [x, round(rng.random(), 3)]
+        return out
+    if shape == "constant":
+        return [round(rng.uniform(0, 1) if n_inputs is not None else rng.uniform(lo, hi), 3)]
+    if shape == "linear":
+        return [round(rng.uniform(-1, 1), 3) for _ in range(n_inputs)] + [round(rng.uniform(lo, hi), 3)]
+    raise ValueError(shape)
+
+
+def random_term(rng, name, shape, lo, hi, n_inputs, height=True):
+    t = {"name": name, "shape": shape, "params": shape_params(rng, shape, lo, hi, n_inputs)}
+    if height and rng.random() < 0.25:
+        t["height"] = round(rng.uniform(0.3, 1.0), 3)
+    return t
+
+
+def random_rulebase(rng, index):
+    n_in = rng.randint(1, 3)
+    inputs = []
+    for i in range(n_in):
+        lo = round(rng.uniform(-50, 50), 2)
+        hi = round(lo + rng.uniform(1, 100), 2)
+        terms = [random_term(rng, "t%d" % k, rng.choice(INPUT_SHAPES), lo, hi, n_in)
+                 for k in range(rng.randint(2, 4))]
+        inputs.append({"name": "in%d" % i, "range": [lo, hi],
+                       "lock_range": rng.random() < 0.3, "terms": terms})
+    outputs = []
+    for o in range(rng.randint(1, 2)):
+        lo = round(rng.uniform(-20, 20), 2)
+        hi = round(lo + rng.uniform(1, 60), 2)
+        kind = rng.choice(["ts", "tsukamoto", "integral", "integral"])
+        out = {"name": "out%d" % o, "range": [lo, hi], "lock_range": rng.random() < 0.3}
+        n_terms = rng.randint(2, 4)
+        if kind == "ts":
+            shapes = ["constant", "linear"]
+            out["defuzzifier"] = rng.choice(["weighted-average", "weighted-sum"])
+            out["aggregation"] = None if rng.random() < 0.6 else rng.choice(S_NORMS)
+            out["terms"] = [random_term(rng, "u%d" % k, rng.choice(shapes), lo, hi, n_in)
+                            for k in range(n_terms)]
+            for t in out["terms"]:
+                if t["shape"] == "constant":
+                    t["params"] = [round(rng.uniform(lo, hi), 3)]
+        elif kind == "tsukamoto":
+            out["defuzzifier"] = rng.choice(["weighted-average", "weighted-sum"])
+            out["aggregation"] = None if rng.random() < 0.6 else rng.choice(S_NORMS)
+            out["terms"] = [random_term(rng, "u%d" % k, rng.choice(MONOTONIC), lo, hi, None)
+                            for k in range(n_terms)]
+        else:
+            out["defuzzifier"] = rng.choice(INTEGRAL)
+            out["aggregation"] = rng.choice(["maximum", "maximum", "bounded-sum", "unbounded-sum"])
+            out["terms"] = [random_term(rng, "u%d" % k, rng.choice(PL_SHAPES), lo, hi, None)
+                            for k in range(n_terms)]
+        if rng.random() < 0.4:
+            out["default"] = round(rng.uniform(lo, hi), 3)
+        if rng.random() < 0.05:
+            out["enabled"] = False
+        outputs.append(out)
+
+    def proposition():
+        v = rng.randrange(n_in)
+        if rng.random() < 0.05:
+            return "in%d is any" % v
+        hedges = [rng.choice(HEDGES) for _ in range(rng.choice([0, 0, 0, 1, 1, 2]))]
+        term = "t%d" % rng.randrange(len(inputs[v]["terms"]))
+        return "in%d is %s" % (v, " ".join(hedges + [term]))
+
+    def expression(depth):
+        if depth == 0 or rng.random() < 0.4:
+            return proposition()
+        op = rng.choice(["and", "or"])
+        left, right = expression(depth - 1), expression(depth - 1)
+        if rng.random() < 0.5:
+            return "(%s %s %s)" % (left, op, right)
+        return "%s %s %s" % (left, op, right)
+
+    blocks = []
+    for b in range(rng.randint(1, 2)):
+        rules = []
+        for _ in range(rng.randint(2, 8)):
+            cons = []
+            for o in rng.sample(range(len(outputs)), rng.randint(1, len(outputs))):
+                hedges = [rng.choice(HEDGES)] if rng.random() < 0.15 else []
+                term = "u%d" % rng.randrange(len(outputs[o]["terms"]))
+                cons.append("out%d is %s" % (o, " ".join(hedges + [term])))
+            rule = "if %s then %s" % (expression(2), " and ".join(cons))
+            if rng.random() < 0.2:
+                rule += " with %g" % round(rng.uniform(0.1, 1.0), 2)
+            rules.append(rule)
+        block = {"name": "b%d" % b, "and": rng.choice(T_NORMS), "or": rng.choice(S_NORMS),
+                 "implication": rng.choice(["minimum", "algebraic-product"]),
+                 "activation": "general", "rules": rules}
+        if n_in >= 2 and rng.random() < 0.5:
+            o = rng.randrange(len(outputs))
+            rows, cols = inputs[0]["terms"], inputs[1]["terms"]
+            cells = {}
+            for r in rows:
+                cells[r["name"]] = [rng.choice([""] + [t["name"] for t in outputs[o]["terms"]])
+                                    for _ in cols]
+            table = {"rows": "in0", "columns": "in1", "output": "out%d" % o,
+                     "column_terms": [t["name"] for t in cols], "cells": cells}
+            if rng.random() < 0.3:
+                table["weight"] = round(rng.uniform(0.1, 1.0), 2)
+            block["tables"] = [table]
+        blocks.append(block)
+    return {"name": "random_%d" % index, "inputs": inputs, "outputs": outputs,
+            "rule_blocks": blocks}
+
+
+# ---------------------------------------------------------------- inputs
+
+def edge_values(variable):
+    lo, hi = variable["range"]
+    values = {lo, hi, 0.0, (lo + hi) / 2, lo - (hi - lo) / 4, hi + (hi - lo) / 4,
+              math.inf, -math.inf}
+    for t in variable.get("terms", []):
+        p = t.get("params", [])
+        shape = t["shape"]
+        if shape in ("constant", "linear"):
+            continue
+        if shape == "discrete":
+            p = p[0::2]
+        if shape in ("spike", "cosine", "gaussian", "bell"):
+            c, w = p[0], p[1]
+            p = [c, c - w / 2, c + w / 2, c - w, c + w]
+        values.update(p)
+    for v in list(values):
+        if math.isfinite(v):
+            values.add(math.nextafter(v, math.inf))
+            values.add(math.nextafter(v, -math.inf))
+    finite = sorted(v for v in values if math.isfinite(v))
+    for a, b in zip(finite, finite[1:]):
+        values.add((a + b) / 2)
+    return sorted(values)
+
+
+def sample_rows(spec, rng, count):
+    ins = spec["inputs"]
+    edges = [edge_values(v) for v in ins]
+
+    def uniform(v):
+        lo, hi = v["range"]
+        return rng.uniform(lo - (hi - lo) / 4, hi + (hi - lo) / 4)
+
+    rows = []
+    for _ in range(count):
+        rows.append([uniform(v) for v in ins])
+    for _ in range(count):
+        rows.append([rng.choice(e) if rng.random() < 0.7 else uniform(v)
+                     for v, e in zip(ins, edges)])
+    if len(ins) <= 2:
+        grid = [[]]
+        for e in edges:
+            grid = [g + [x] for g in grid for x in e]
+        if len(grid) > 3 * count:
+            grid = rng.sample(grid, 3 * count)
+        rows += grid
+    for i in range(len(ins)):
+        for _ in range(5):
+            row = [uniform(v) for v in ins]
+            row[i] = math.nan
+            rows.append(row)
+    rows.append([math.nan] * len(ins))
+    rows.append([math.inf] * len(ins))
+    rows.append([-math.inf] * len(ins))
+    return rows
+
+
+# ---------------------------------------------------------------- one rulebase
+
+class Failure(Exception):
+    pass
+
+
+def run(cmd, **kw):
+    p = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if p.returncode != 0:
+        raise Failure("%s: exit %d\n%s%s" % (" ".join(cmd), p.returncode, p.stdout, p.stderr))
+    return p.stdout
+
+
+def check_source(path, name):
+    text = open(path).read()
+    includes = re.findall(r"^\s*#\s*include\s*(\S+)", text, re.M)
+    if includes != ['"%s.h"' % name, "<math.h>"]:
+        raise Failure("%s includes %s, not only its header and <math.h>" % (path, includes))
+    for word in ("malloc", "calloc", "realloc", "free(", "alloca"):
+        if word in text:
+            raise Failure("%s mentions %s" % (path, word))
+    for line in text.splitlines():
+        if line.startswith("static ") and not line.startswith("static const ") and "(" not in line:
+            raise Failure("%s: a mutable file-scope static: %s" % (path, line))
+    m = re.search(r"Worst-case stack of %s_evaluate: (\d+) bytes" % name, text)
+    if not m:
+        raise Failure("%s states no worst-case stack" % path)
+    return int(m.group(1))
+
+
+def check_rulebase(args, path, label, rng, count):
+    work = os.path.join(args.work, label)
+    os.makedirs(work, exist_ok=True)
+    name = "cg_" + re.sub(r"[^A-Za-z0-9]", "_", label)
+    run([args.fuzzy, "codegen", path, "--out", work, "--name", name])
+    source = os.path.join(work, name + ".c")
+    stated = check_source(source, name)
+    spec = json.load(open(path))
+    n_in, n_out = len(spec["inputs"]), len(spec["outputs"])
+
+    obj = os.path.join(work, name + ".o")
+    flags = STRICT + args.cflag
+    if args.check_stack:
+        flags = flags + ["-fstack-usage"]
+    run([args.cc] + flags + ["-c", source, "-o", obj], cwd=work)
+    if args.check_stack:
+        su = os.path.join(work, name + ".su")
+        total = 0
+        for line in open(su):
+            fields = line.rstrip("\n").split("\t")
+            if fields[-1] not in ("static", "dynamic,bounded"):
+                raise Failure("%s: a frame of unbounded size: %s" % (su, line.strip()))
+            total += int(fields[1])
+        if total > stated:
+            raise Failure("%s: the frames add up to %d bytes, more than the %d stated"
+                          % (su, total, stated))
+    checker = os.path.join(work, "checker")
+    run([args.cc] + STRICT + args.cflag +
+        ["-I", work, '-DCODEGEN_HEADER="%s.h"' % name, "-DCODEGEN_EVALUATE=%s_evaluate" % name,
+         "-DCODEGEN_N_IN=%d" % n_in, "-DCODEGEN_N_OUT=%d" % n_out, CHECKER, obj, "-lm",
+         "-o", checker])
+
+    rows = sample_rows(spec, rng, count)
+    plain = "".join(",".join(repr(v) for v in row) + "\n" for row in rows)
+    header = ",".join(v["name"] for v in spec["inputs"]) + "\n"
+    generated = run([checker], input=plain).splitlines()
+    engine = run([args.fuzzy, "eval", path, "--csv"], input=header + plain).splitlines()[1:]
+    if len(generated) != len(rows) or len(engine) != len(rows):
+        raise Failure("%s: %d rows in, %d from the generated code, %d from the engine"
+                      % (label, len(rows), len(generated), len(engine)))
+    bad = []
+    finite = 0
+    for row, g, e in zip(rows, generated, engine):
+        gv = [float.fromhex(v) for v in g.split(",")]
+        ev = [float(v) for v in e.split(",")[n_in:]]
+        for o, (a, b) in enumerate(zip(gv, ev)):
+            finite += 0 if math.isnan(b) else 1
+            same = (math.isnan(a) and math.isnan(b)) or struct.pack("<d", a) == struct.pack("<d", b)
+            if not same:
+                bad.append("  inputs %s: out[%d] generated %r, engine %r" % (row, o, a, b))
+    if bad:
+        raise Failure("%s: %d of %d outputs differ:\n%s" % (label, len(bad), len(rows) * n_out,
+                                                            "\n".join(bad[:10])))
+    return len(rows), finite, len(rows) * n_out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--fuzzy", required=True, help="the fuzzy CLI")
+    parser.add_argument("--cc", default="cc")
+    parser.add_argument("--work", required=True, help="a folder for the generated files")
+    parser.add_argument("--rulebase", action="append", default=[])
+    parser.add_argument("--random", type=int, default=0, help="random rulebases to check")
+    parser.add_argument("--seed", type=int, default=int(os.environ.get("FUZZYNAV_SEED", "16")))
+    parser.add_argument("--seed-offset", type=int, default=0, help="added to the seed")
+    parser.add_argument("--count", type=int, default=1500, help="random rows per kind")
+    parser.add_argument("--cflag", action="append", default=[])
+    parser.add_argument("--check-stack", action="store_true")
+    parser.add_argument("--refuse", help="a rulebase that codegen must refuse")
+    parser.add_argument("--expect", help="with --refuse: a regular expression of the message")
+    args = parser.parse_args()
+    if args.refuse:
+        out = os.path.join(args.work, "refused")
+        os.makedirs(out, exist_ok=True)
+        for f in os.listdir(out):
+            os.remove(os.path.join(out, f))
+        p = subprocess.run([args.fuzzy, "codegen", args.refuse, "--out", out],
+                           capture_output=True, text=True)
+        problems = []
+        if p.returncode != 1:
+            problems.append("exit status %d, not 1" % p.returncode)
+        if not re.search(args.expect, p.stderr):
+            problems.append("stderr does not match %r" % args.expect)
+        if os.listdir(out):
+            problems.append("files written: %s" % os.listdir(out))
+        if problems:
+            print("FAIL %s: %s\nstdout: %s\nstderr: %s" % (args.refuse, "; ".join(problems),
+                                                         p.stdout, p.stderr))
+            return 1
+        print("refused as expected: %s" % p.stderr.strip())
+        return 0
+    args.seed += args.seed_offset
+    rng = random.Random(args.seed)
+    os.makedirs(args.work, exist_ok=True)
+    jobs = [(p, os.path.splitext(os.path.basename(p))[0]) for p in args.rulebase]
+    for k in range(args.random):
+        spec = random_rulebase(rng, k)
+        path = os.path.join(args.work, "random_%d.json" % k)
+        with open(path, "w") as f:
+            json.dump(spec, f, indent=1)
+        jobs.append((path, "random_%d" % k))
+    failures = 0
+    for path, label in jobs:
+        try:
+            n, finite, total = check_rulebase(args, path, label, rng, args.count)
+            print("%s: %d samples, every output bit-identical to the engine's (%d of %d not NaN)"
+                  % (label, n, finite, total))
+        except Failure as e:
+            failures += 1
+            print("FAIL %s (%s)\n%s" % (label, path, e))
+    print("%d of %d rulebases matched (seed %d)" % (len(jobs) - failures, len(jobs), args.seed))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

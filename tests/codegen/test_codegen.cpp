@@ -1,0 +1,199 @@
+// fuzzy::generate_c at the API level: the files and names it writes, the rule table as a
+// constant grid, and every construct it refuses, with the place and the construct named.
+// That the generated code computes the engine's outputs is check_codegen.py's part (it
+// compiles the files and compares them with Engine::evaluate bit for bit).
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include <fuzzy/codegen.hpp>
+#include <fuzzy/error.hpp>
+#include <fuzzy/json.hpp>
+
+namespace {
+
+fuzzy::Term term(std::string name, fuzzy::Shape shape, std::vector<double> params) {
+  fuzzy::Term t;
+  t.name = std::move(name);
+  t.shape = shape;
+  t.params = std::move(params);
+  return t;
+}
+
+// x in [0, 10] -> y in [0, 10], Mamdani with an exact centroid.
+fuzzy::EngineSpec base() {
+  fuzzy::EngineSpec spec;
+  spec.name = "base rule-base";
+  fuzzy::InputVariable x;
+  x.name = "x";
+  x.min = 0.0;
+  x.max = 10.0;
+  x.terms = {term("a", fuzzy::Shape::triangle, {0, 5, 10}),
+             term("b", fuzzy::Shape::triangle, {5, 10, 15})};
+  spec.inputs.push_back(x);
+  fuzzy::OutputVariable y;
+  y.name = "y";
+  y.min = 0.0;
+  y.max = 10.0;
+  y.terms = {term("lo", fuzzy::Shape::triangle, {0, 2, 4}),
+             term("hi", fuzzy::Shape::triangle, {6, 8, 10})};
+  spec.outputs.push_back(y);
+  fuzzy::RuleBlock block;
+  block.name = "main";
+  block.rules = {"if x is a then y is lo", "if x is b then y is hi"};
+  spec.rule_blocks.push_back(block);
+  return spec;
+}
+
+std::string refusal(const fuzzy::EngineSpec& spec, const fuzzy::CodegenOptions& options = {}) {
+  try {
+    (void)fuzzy::generate_c(spec, options);
+  } catch (const fuzzy::Error& e) {
+    return e.what();
+  }
+  return "(generated)";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(Codegen, WritesAHeaderAndASourceNamedAfterTheRulebase) {
+  const std::map<std::string, std::string> files = fuzzy::generate_c(base());
+  ASSERT_EQ(files.size(), 2u);
+  // "base rule-base": every character that cannot be in an identifier becomes '_'.
+  ASSERT_EQ(files.count("base_rule_base.h"), 1u);
+  ASSERT_EQ(files.count("base_rule_base.c"), 1u);
+  const std::string& h = files.at("base_rule_base.h");
+  EXPECT_TRUE(contains(h, "void base_rule_base_evaluate(const double in[BASE_RULE_BASE_N_IN], "
+                          "double out[BASE_RULE_BASE_N_OUT]);"));
+  EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_N_IN 1\n"));
+  EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_IN_X 0\n"));
+  EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_IN_X_MAX 10.0\n"));
+  EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_OUT_Y_MIN 0.0\n"));
+  const std::string& c = files.at("base_rule_base.c");
+  EXPECT_TRUE(contains(c, "#include \"base_rule_base.h\"\n\n#include <math.h>\n"));
+  EXPECT_TRUE(contains(c, "Worst-case stack of base_rule_base_evaluate: "));
+  // Membership parameters as literals.
+  EXPECT_TRUE(contains(c, "base_rule_base_mu_triangle(x[0], 5.0, 10.0, 15.0, 1.0)"));
+  // The same spec gives the same text.
+  EXPECT_EQ(fuzzy::generate_c(base()), files);
+}
+
+TEST(Codegen, TakesTheNameItIsGiven) {
+  fuzzy::CodegenOptions options;
+  options.name = "avoid";
+  const auto files = fuzzy::generate_c(base(), options);
+  EXPECT_EQ(files.count("avoid.c"), 1u);
+  EXPECT_TRUE(contains(files.at("avoid.h"), "void avoid_evaluate("));
+  options.name = "9lives";
+  EXPECT_TRUE(contains(refusal(base(), options), "name '9lives' is not a C identifier"));
+  options.name = "double";
+  EXPECT_TRUE(contains(refusal(base(), options), "name 'double' is not a C identifier"));
+}
+
+TEST(Codegen, WritesARuleTableAsAConstantGrid) {
+  const auto files =
+      fuzzy::generate_c(fuzzy::load_json(FUZZYNAV_RULES_DIR "/uav_avoidance.json"));
+  const std::string& c = files.at("uav_avoidance.c");
+  // Table 1, row Safe: High High Medium Medium High High; the terms of v are VerySlow 0,
+  // Slow 1, Medium 2, High 3. Row Danger is VerySlow throughout.
+  EXPECT_TRUE(contains(c, "static const signed char cell[4][6] = {{3, 3, 2, 2, 3, 3},"));
+  EXPECT_TRUE(contains(c, "{0, 0, 0, 0, 0, 0}};"));
+  EXPECT_TRUE(contains(c, "if (row[r] == 0.0) continue;"));
+  EXPECT_TRUE(contains(c, "if (col[c] == 0.0 || cell[r][c] < 0) continue;"));
+}
+
+TEST(Codegen, RefusesFunctionTerms) {
+  fuzzy::EngineSpec spec = base();
+  fuzzy::Term f = term("f", fuzzy::Shape::function, {});
+  f.expression = "x / 10";
+  spec.inputs[0].terms.push_back(f);
+  EXPECT_TRUE(contains(refusal(spec), "/inputs/0/terms/2: codegen: the function term 'f'"))
+      << refusal(spec);
+}
+
+TEST(Codegen, RefusesActivationsOtherThanGeneral) {
+  fuzzy::EngineSpec spec = base();
+  spec.rule_blocks[0].activation.kind = fuzzy::Activation::Kind::highest;
+  EXPECT_TRUE(contains(refusal(spec), "/rule_blocks/0/activation: codegen: activation 'highest'"))
+      << refusal(spec);
+}
+
+TEST(Codegen, RefusesWhatNeedsQuadrature) {
+  fuzzy::EngineSpec spec = base();
+  spec.outputs[0].terms[1] = term("hi", fuzzy::Shape::gaussian, {8, 1});
+  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/terms/1: codegen: centroid of the gaussian "
+                                      "term 'hi', not piecewise linear"))
+      << refusal(spec);
+
+  spec = base();
+  spec.outputs[0].aggregation = fuzzy::SNorm::algebraic_sum;
+  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/aggregation: codegen: centroid of a set "
+                                      "aggregated by 'algebraic-sum'"))
+      << refusal(spec);
+
+  spec = base();
+  spec.outputs[0].defuzzifier = fuzzy::Defuzzifier::bisector;
+  spec.outputs[0].aggregation.reset();
+  // Not a codegen limit: the rulebase is invalid.
+  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/aggregation: defuzzifier 'bisector' needs an "
+                                      "aggregation s-norm, got none"))
+      << refusal(spec);
+
+  spec = base();
+  spec.rule_blocks[0].implication = fuzzy::TNorm::einstein_product;
+  EXPECT_TRUE(contains(refusal(spec), "/rule_blocks/0/implication: codegen: centroid of 'y' "
+                                      "under the implication 'einstein-product'"))
+      << refusal(spec);
+}
+
+TEST(Codegen, RefusesSamplingLockPreviousChainsAndFuzzyliteConventions) {
+  fuzzy::EngineSpec spec = base();
+  spec.outputs[0].resolution = 100;
+  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/resolution: codegen: centroid by midpoint "
+                                      "sampling (resolution 100)"))
+      << refusal(spec);
+
+  spec = base();
+  spec.outputs[0].lock_previous = true;
+  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/lock_previous: codegen: lock-previous"))
+      << refusal(spec);
+
+  spec = base();
+  spec.rule_blocks[0].rules.push_back("if y is lo then y is hi");
+  EXPECT_TRUE(contains(refusal(spec), "/rule_blocks/0/rules/2: codegen: a proposition on the "
+                                      "output 'y' (a chained engine)"))
+      << refusal(spec);
+
+  spec = base();
+  spec.compatibility = fuzzy::Compatibility::fuzzylite;
+  EXPECT_TRUE(contains(refusal(spec), "/compatibility: codegen: compatibility 'fuzzylite'"))
+      << refusal(spec);
+
+  fuzzy::CodegenOptions options;
+  options.type = fuzzy::CodegenType::float_;
+  EXPECT_TRUE(contains(refusal(base(), options), "the float type is not generated yet"));
+}
+
+TEST(Codegen, RefusesVariablesWhoseCNamesCollide) {
+  fuzzy::EngineSpec spec = base();
+  fuzzy::InputVariable other = spec.inputs[0];
+  other.name = "x_max";  // TIPPER_IN_X_MAX is the range end of x
+  spec.inputs.push_back(other);
+  EXPECT_TRUE(contains(refusal(spec), "/inputs/1/name: codegen: the C name "
+                                      "BASE_RULE_BASE_IN_X_MAX is taken"))
+      << refusal(spec);
+}
+
+TEST(Codegen, ReportsAnInvalidRulebaseAsValidateDoes) {
+  fuzzy::EngineSpec spec = base();
+  spec.inputs[0].terms[0].params = {5, 2, 7};
+  EXPECT_TRUE(contains(refusal(spec), "/inputs/0/terms/0/params: triangle needs a <= b <= c, "
+                                      "got [5, 2, 7]"))
+      << refusal(spec);
+}
+
+}  // namespace
