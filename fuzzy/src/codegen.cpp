@@ -985,7 +985,7 @@ class Generator {
     }
     h += "\n/* Evaluates the rulebase: in[] in the order above, out[] likewise. What\n"
          "   fuzzy::Engine::evaluate computes for the same inputs, bit for bit when compiled\n"
-         "   without floating-point contraction (C99 with GCC and Clang: the default). A NaN\n"
+         "   without floating-point contraction (GCC -std=c99; else -ffp-contract=off). A NaN\n"
          "   input fires no rule that mentions it; an output no rule fired takes its\n"
          "   default (NaN when none is declared). Reentrant, no heap, no global state; in\n"
          "   and out may be the same array. */\n";
@@ -1041,14 +1041,16 @@ class Generator {
          "   (`fuzzy codegen`, docs/codegen.md). Do not edit: generate it again.\n"
          "\n"
          "   C99; includes only <math.h>. No heap, no recursion, no mutable global (every\n"
-         "   static is const). Worst-case stack of " +
-         p_ + "_evaluate: " + lit_int(stack_bound_) +
-         " bytes (" + lit_int(evaluate_bytes) + " of its arrays and state";
-    if (sweep) c += ", " + lit_int(sweep_bytes) + " of the exact sweep";
-    c += ", " + lit_int(margin) +
-         " for\n   scalars, spills and calls). The arithmetic is fuzzy::Engine::evaluate's, operation\n"
-         "   for operation: compile without floating-point contraction (-ffp-contract=off, the\n"
-         "   default of GCC and Clang in C99 mode) to get its results bit for bit. */\n\n";
+         "   static is const).\n"
+         "   Worst-case stack of " +
+         p_ + "_evaluate: " + lit_int(stack_bound_) + " bytes: " + lit_int(evaluate_bytes) +
+         " of its arrays and state,\n   ";
+    if (sweep) c += lit_int(sweep_bytes) + " of the exact sweep's, ";
+    c += lit_int(margin) +
+         " for scalars, spills and calls.\n"
+         "   The arithmetic is fuzzy::Engine::evaluate's, operation for operation: compiled\n"
+         "   without floating-point contraction into fused multiply-adds (GCC's default with\n"
+         "   -std=c99; otherwise -ffp-contract=off) it gives the engine's results bit for bit. */\n\n";
     c += "#include \"" + p_ + ".h\"\n\n#include <math.h>\n\n";
     if (sweep) {
       c += "#define " + p_ + "_MAX_BREAKPOINTS " + lit_int(std::max<std::size_t>(max_breakpoints_, 1)) +

@@ -6,6 +6,7 @@
 #   (check_codegen.py); outside the sanitizer build also the stated worst-case stack
 #   against -fstack-usage;
 # - codegen.random_<k>: the same for random rulebases of check_codegen.py's generator;
+# - codegen.example_embedded: examples/embedded is fresh, builds and runs;
 # - codegen.refuses_<what>: a construct not generated yet is exit 1, a located message and
 #   no file written.
 fuzzynav_add_test(test_codegen test_codegen.cpp LIBS fuzzynav::fuzzy)
@@ -56,3 +57,11 @@ foreach(case IN ITEMS
                    --expect "data/${what}.json: ${expect}")
   set_tests_properties(codegen.refuses_${what} PROPERTIES LABELS codegen)
 endforeach()
+
+# examples/embedded: its generated files are what codegen writes now, and its loop builds
+# and flies past the obstacle.
+add_test(NAME codegen.example_embedded
+         COMMAND "${Python3_EXECUTABLE}" "${script}" ${common} --work "${work}/example"
+                 --example "${PROJECT_SOURCE_DIR}/examples/embedded"
+                 --rulebase "${PROJECT_SOURCE_DIR}/rules/uav_avoidance.json")
+set_tests_properties(codegen.example_embedded PROPERTIES LABELS codegen)

@@ -20,6 +20,10 @@ script's own generator from --seed), this:
 With --refuse FILE --expect REGEX it checks instead that `fuzzy codegen FILE` exits with
 status 1, says REGEX on stderr and writes nothing.
 
+With --example DIR --rulebase FILE it checks examples/embedded: that DIR holds what
+`fuzzy codegen FILE` writes now (the committed generated files are not stale), and that
+DIR/avoid_loop.c builds with them under the strict flags and runs to exit status 0.
+
 Exit status 0 when everything matched, 1 otherwise (the first differences are printed).
 """
 
@@ -348,6 +352,27 @@ def check_rulebase(args, path, label, rng, count):
     return len(rows), finite, len(rows) * n_out
 
 
+def check_example(args):
+    rulebase = args.rulebase[0]
+    name = os.path.splitext(os.path.basename(rulebase))[0]
+    fresh = os.path.join(args.work, "example")
+    os.makedirs(fresh, exist_ok=True)
+    run([args.fuzzy, "codegen", rulebase, "--out", fresh])
+    for ext in (".h", ".c"):
+        committed = open(os.path.join(args.example, name + ext)).read()
+        if open(os.path.join(fresh, name + ext)).read() != committed:
+            raise Failure("%s%s is stale: run `fuzzy codegen %s --out %s`"
+                          % (os.path.join(args.example, name), ext, rulebase, args.example))
+    loop = os.path.join(args.work, "avoid_loop")
+    run([args.cc] + STRICT + args.cflag +
+        [os.path.join(args.example, "avoid_loop.c"), os.path.join(args.example, name + ".c"),
+         "-lm", "-o", loop])
+    out = run([loop])
+    print(out.strip())
+    if not re.match(r"avoid_loop: \d+ steps \(\d+ avoiding\), minimum clearance", out):
+        raise Failure("unexpected output: %s" % out)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fuzzy", required=True, help="the fuzzy CLI")
@@ -361,8 +386,16 @@ def main():
     parser.add_argument("--cflag", action="append", default=[])
     parser.add_argument("--check-stack", action="store_true")
     parser.add_argument("--refuse", help="a rulebase that codegen must refuse")
+    parser.add_argument("--example", help="the folder of the embedded example")
     parser.add_argument("--expect", help="with --refuse: a regular expression of the message")
     args = parser.parse_args()
+    if args.example:
+        try:
+            check_example(args)
+        except Failure as e:
+            print("FAIL %s\n%s" % (args.example, e))
+            return 1
+        return 0
     if args.refuse:
         out = os.path.join(args.work, "refused")
         os.makedirs(out, exist_ok=True)
