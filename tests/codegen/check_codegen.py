@@ -125,6 +125,8 @@ def random_rulebase(rng, index):
                  for k in range(rng.randint(2, 4))]
         inputs.append({"name": "in%d" % i, "range": [lo, hi],
                        "lock_range": rng.random() < 0.3, "terms": terms})
+        if rng.random() < 0.08:
+            inputs[-1]["enabled"] = False
     outputs = []
     for o in range(rng.randint(1, 2)):
         lo = round(rng.uniform(-20, 20), 2)
@@ -141,11 +143,15 @@ def random_rulebase(rng, index):
             for t in out["terms"]:
                 if t["shape"] == "constant":
                     t["params"] = [round(rng.uniform(lo, hi), 3)]
+            if rng.random() < 0.2:
+                out["weighted_type"] = "takagi-sugeno"
         elif kind == "tsukamoto":
             out["defuzzifier"] = rng.choice(["weighted-average", "weighted-sum"])
             out["aggregation"] = None if rng.random() < 0.6 else rng.choice(S_NORMS)
             out["terms"] = [random_term(rng, "u%d" % k, rng.choice(MONOTONIC), lo, hi, None)
                             for k in range(n_terms)]
+            if rng.random() < 0.2:
+                out["weighted_type"] = "tsukamoto"
         else:
             out["defuzzifier"] = rng.choice(INTEGRAL)
             out["aggregation"] = rng.choice(["maximum", "maximum", "bounded-sum", "unbounded-sum"])
@@ -190,6 +196,8 @@ def random_rulebase(rng, index):
         block = {"name": "b%d" % b, "and": rng.choice(T_NORMS), "or": rng.choice(S_NORMS),
                  "implication": rng.choice(["minimum", "algebraic-product"]),
                  "activation": "general", "rules": rules}
+        if rng.random() < 0.08:
+            block["enabled"] = False
         if n_in >= 2 and rng.random() < 0.5:
             o = rng.randrange(len(outputs))
             rows, cols = inputs[0]["terms"], inputs[1]["terms"]
