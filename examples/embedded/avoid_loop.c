@@ -1,7 +1,7 @@
 /* A fixed-step control loop around the generated avoider, as a flight controller would
    run it: the rulebase rules/uav_avoidance.json (the paper's Tables 1 and 2) generated
-   into uav_avoidance.h / uav_avoidance.c by
-       fuzzy codegen rules/uav_avoidance.json --out examples/embedded
+   into generated/uav_avoidance.h and .c by
+       fuzzy codegen rules/uav_avoidance.json --out examples/embedded/generated
    and nothing else but <math.h> and <stdio.h> (for the report).
 
    A UAV flies along the x axis at 60 ft/s; a circular obstacle of radius 40 ft sits on
@@ -14,7 +14,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "uav_avoidance.h"
+#include "generated/uav_avoidance.h"
 
 static double wrap(double a) {
   const double pi = 3.141592653589793;
@@ -52,8 +52,9 @@ int main(void) {
     x += speed * cos(heading) * dt;
     y += speed * sin(heading) * dt;
   }
-  printf("avoid_loop: %d steps (%d avoiding), minimum clearance %.1f ft, at x = %.1f ft "
-         "y = %.1f ft\n",
-         step, avoiding_steps, clearance, x, y);
+  printf(
+      "avoid_loop: %d steps (%d avoiding), minimum clearance %.1f ft, at x = %.1f ft "
+      "y = %.1f ft\n",
+      step, avoiding_steps, clearance, x, y);
   return clearance > 0.0 && x > cx + radius && fabs(y) < 20.0 && avoiding_steps > 0 ? 0 : 1;
 }

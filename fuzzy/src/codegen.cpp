@@ -77,11 +77,11 @@ std::string comment_text(std::string_view s) {
 }
 
 constexpr std::array<std::string_view, 37> k_c_keywords = {
-    "auto",     "break",    "case",     "char",   "const",    "continue", "default",  "do",
-    "double",   "else",     "enum",     "extern", "float",    "for",      "goto",     "if",
-    "inline",   "int",      "long",     "register", "restrict", "return", "short",    "signed",
-    "sizeof",   "static",   "struct",   "switch", "typedef",  "union",    "unsigned", "void",
-    "volatile", "while",    "_Bool",    "_Complex", "_Imaginary"};
+    "auto",     "break",  "case",   "char",     "const",     "continue", "default",  "do",
+    "double",   "else",   "enum",   "extern",   "float",     "for",      "goto",     "if",
+    "inline",   "int",    "long",   "register", "restrict",  "return",   "short",    "signed",
+    "sizeof",   "static", "struct", "switch",   "typedef",   "union",    "unsigned", "void",
+    "volatile", "while",  "_Bool",  "_Complex", "_Imaginary"};
 
 bool is_c_identifier(std::string_view s) {
   if (s.empty() || s.size() > 63) return false;
@@ -125,28 +125,27 @@ struct RuleSource {
 
 /// How an output's activations are kept until it is defuzzified.
 enum class OutputKind {
-  disabled,      ///< NaN
-  untargeted,    ///< no consequent targets it: the default
-  weighted_sum,  ///< weighted, no aggregation: sums accumulated as rules fire
+  disabled,         ///< NaN
+  untargeted,       ///< no consequent targets it: the default
+  weighted_sum,     ///< weighted, no aggregation: sums accumulated as rules fire
   weighted_merged,  ///< weighted with an aggregation: one activation per term
   integral,         ///< exact piecewise-linear sweep
 };
 
 struct OutputPlan {
   OutputKind kind = OutputKind::untargeted;
-  std::size_t capacity = 0;       ///< activations kept (weighted_merged, integral)
-  bool merge = false;             ///< integral: under maximum, one per (term, implication)
-  std::size_t breakpoints = 0;    ///< integral: sweep capacity
-  std::vector<bool> tsukamoto;    ///< weighted: per term, invert (true) or read the value
-  std::vector<bool> linear;       ///< weighted: per term, a linear value precomputed
-  std::vector<double> vx, vy;     ///< integral: vertices
+  std::size_t capacity = 0;         ///< activations kept (weighted_merged, integral)
+  bool merge = false;               ///< integral: under maximum, one per (term, implication)
+  std::size_t breakpoints = 0;      ///< integral: sweep capacity
+  std::vector<bool> tsukamoto;      ///< weighted: per term, invert (true) or read the value
+  std::vector<bool> linear;         ///< weighted: per term, a linear value precomputed
+  std::vector<double> vx, vy;       ///< integral: vertices
   std::vector<std::size_t> pb, pe;  ///< integral: per term, [begin, end) into vx/vy
 };
 
 class Generator {
  public:
-  Generator(const EngineSpec& spec, const CodegenOptions& options)
-      : spec_(spec), engine_(spec) {
+  Generator(const EngineSpec& spec, const CodegenOptions& options) : spec_(spec), engine_(spec) {
     if (options.type != CodegenType::double_) {
       throw Error("codegen: the float type is not generated yet (docs/codegen.md)");
     }
@@ -188,9 +187,9 @@ class Generator {
           const std::size_t cols = std::min(table.column_terms.size(), table.cells[r].size());
           for (std::size_t c = 0; c < cols; ++c) {
             if (table.cells[r][c].empty()) continue;
-            sources_.push_back({base + ptr("tables", t) + "/cells/" + table.row_terms[r] + "/" +
-                                    std::to_string(c),
-                                b, true, t});
+            sources_.push_back(
+                {base + ptr("tables", t) + "/cells/" + table.row_terms[r] + "/" + std::to_string(c),
+                 b, true, t});
           }
         }
       }
@@ -288,9 +287,8 @@ class Generator {
       // Integral: only what the exact sweep computes.
       const std::string defuzzifier(to_string(out.defuzzifier));
       if (out.resolution) {
-        refuse(base + "/resolution",
-               defuzzifier + " by midpoint sampling (resolution " +
-                   std::to_string(*out.resolution) + ")");
+        refuse(base + "/resolution", defuzzifier + " by midpoint sampling (resolution " +
+                                         std::to_string(*out.resolution) + ")");
       }
       if (!out.aggregation) {
         refuse(base + "/aggregation",
@@ -299,8 +297,7 @@ class Generator {
       const SNorm agg = *out.aggregation;
       if (agg != SNorm::maximum && agg != SNorm::bounded_sum && agg != SNorm::unbounded_sum) {
         refuse(base + "/aggregation", defuzzifier + " of a set aggregated by '" +
-                                          std::string(to_string(agg)) +
-                                          "' (adaptive quadrature)");
+                                          std::string(to_string(agg)) + "' (adaptive quadrature)");
       }
       for (std::size_t b : blocks_of[o]) {
         const TNorm imp = spec_.rule_blocks[b].implication;
@@ -388,8 +385,8 @@ class Generator {
       }
       case Shape::discrete: {
         const std::string name = p_ + array.substr(1);
-        std::string def = "static const double " + name + "[" + lit_int(term.params.size()) +
-                          "] = {";
+        std::string def =
+            "static const double " + name + "[" + lit_int(term.params.size()) + "] = {";
         for (std::size_t k = 0; k < term.params.size(); ++k) {
           def += (k == 0 ? "" : ", ") + lit(term.params[k]);
         }
@@ -517,8 +514,8 @@ class Generator {
   std::string rule_code(std::size_t r) {
     const ResolvedRule& rr = rules_[r];
     const RuleBlock& b = spec_.rule_blocks[rr.block];
-    std::string out = "  /* " + comment_text(sources_[r].pointer) + ": " + comment_text(rr.text) +
-                      " */\n";
+    std::string out =
+        "  /* " + comment_text(sources_[r].pointer) + ": " + comment_text(rr.text) + " */\n";
     const std::string weight = rr.weight == 1.0 ? "" : lit(rr.weight) + " * ";
     std::vector<std::string> ms;
     std::string guard;
@@ -558,9 +555,8 @@ class Generator {
     const RuleTable& table = b.tables[t_index];
     // Resolved names, from the first cell rule of this table.
     std::size_t first = 0;
-    while (first < rules_.size() &&
-           !(sources_[first].table && sources_[first].block == b_index &&
-             sources_[first].table_index == t_index)) {
+    while (first < rules_.size() && !(sources_[first].table && sources_[first].block == b_index &&
+                                      sources_[first].table_index == t_index)) {
       ++first;
     }
     if (first == rules_.size()) return true;  // no cells
@@ -583,7 +579,8 @@ class Generator {
       cols = std::max(cols, std::min(table.column_terms.size(), table.cells[r].size()));
     }
     std::vector<std::size_t> row_terms, col_terms;
-    for (std::size_t r = 0; r < rows; ++r) row_terms.push_back(term_index(rv.terms, table.row_terms[r]));
+    for (std::size_t r = 0; r < rows; ++r)
+      row_terms.push_back(term_index(rv.terms, table.row_terms[r]));
     for (std::size_t c = 0; c < cols; ++c) {
       col_terms.push_back(term_index(cv.terms, table.column_terms[c]));
     }
@@ -650,8 +647,8 @@ class Generator {
       const OutputVariable& out = spec_.outputs[o];
       const std::string so = std::to_string(o);
       const std::string fire = p_ + "_fire" + so;
-      const std::string header = "/* " + comment_text(ptr("outputs", o)) + " '" +
-                                 comment_text(out.name) + "': ";
+      const std::string header =
+          "/* " + comment_text(ptr("outputs", o)) + " '" + comment_text(out.name) + "': ";
       switch (plan.kind) {
         case OutputKind::disabled:
         case OutputKind::untargeted:
@@ -716,7 +713,8 @@ class Generator {
           fields += "  int t" + so + "[" + lit_int(plan.capacity) + "];\n";
           fields += "  unsigned char p" + so + "[" + lit_int(plan.capacity) + "];\n";
           fields += "  double d" + so + "[" + lit_int(plan.capacity) + "];\n";
-          if (plan.merge) fields += "  int slot" + so + "[" + lit_int(2 * out.terms.size()) + "];\n";
+          if (plan.merge)
+            fields += "  int slot" + so + "[" + lit_int(2 * out.terms.size()) + "];\n";
           std::string vx, vy, pb, pe;
           for (std::size_t k = 0; k < plan.vx.size(); ++k) {
             vx += (k ? ", " : "") + lit(plan.vx[k]);
@@ -727,7 +725,8 @@ class Generator {
             pe += (k ? ", " : "") + lit_int(plan.pe[k]);
           }
           const std::string n = lit_int(plan.vx.size());
-          code += header + "the vertices of each term over the range, term k at [pb[k], pe[k]) */\n";
+          code +=
+              header + "the vertices of each term over the range, term k at [pb[k], pe[k]) */\n";
           code += "static const double " + p_ + "_vx" + so + "[" + n + "] = {" + vx + "};\n";
           code += "static const double " + p_ + "_vy" + so + "[" + n + "] = {" + vy + "};\n";
           code += "static const int " + p_ + "_pb" + so + "[" + lit_int(plan.pb.size()) + "] = {" +
@@ -745,8 +744,8 @@ class Generator {
           } else {
             code += "  const int j = s->n" + so + "++;\n";
           }
-          code += "  s->t" + so + "[j] = k;\n  s->p" + so + "[j] = (unsigned char)product;\n  s->d" +
-                  so + "[j] = d;\n}\n\n";
+          code += "  s->t" + so + "[j] = k;\n  s->p" + so +
+                  "[j] = (unsigned char)product;\n  s->d" + so + "[j] = d;\n}\n\n";
           break;
         }
       }
@@ -778,11 +777,11 @@ class Generator {
         code += "        wz += s.d" + so + "[j] * " + p_ + "_z" + so + "(&s, s.t" + so +
                 "[j], s.d" + so + "[j]);\n";
         code += "        ws += s.d" + so + "[j];\n      }\n";
-        code += "      y = " +
-                std::string(out.defuzzifier == Defuzzifier::weighted_sum
-                                ? "wz"
-                                : "ws > 0.0 ? wz / ws : NAN") +
-                ";\n";
+        code +=
+            "      y = " +
+            std::string(out.defuzzifier == Defuzzifier::weighted_sum ? "wz"
+                                                                     : "ws > 0.0 ? wz / ws : NAN") +
+            ";\n";
         if (!std::isnan(out.default_value)) code += "      if (isnan(y)) y = " + deflt + ";\n";
         code += "    }\n";
         break;
@@ -873,9 +872,9 @@ class Generator {
       const InputVariable& in = spec_.inputs[i];
       const std::string xi = "x[" + lit_int(i) + "]";
       if (in.lock_range) {
-        body += "  " + xi + " = isnan(in[" + lit_int(i) + "]) ? in[" + lit_int(i) + "] : " +
-                fn(cg::k_clamp) + "(in[" + lit_int(i) + "], " + lit(in.min) + ", " + lit(in.max) +
-                "); /* " + comment_text(in.name) + " */\n";
+        body += "  " + xi + " = isnan(in[" + lit_int(i) + "]) ? in[" + lit_int(i) +
+                "] : " + fn(cg::k_clamp) + "(in[" + lit_int(i) + "], " + lit(in.min) + ", " +
+                lit(in.max) + "); /* " + comment_text(in.name) + " */\n";
       } else {
         body += "  " + xi + " = in[" + lit_int(i) + "]; /* " + comment_text(in.name) + " */\n";
       }
@@ -906,8 +905,8 @@ class Generator {
             body += "  s.n" + so + " = 0;\n";
             const bool slots = plan.kind == OutputKind::weighted_merged || plan.merge;
             if (slots) {
-              const std::size_t n = spec_.outputs[o].terms.size() *
-                                    (plan.kind == OutputKind::integral ? 2 : 1);
+              const std::size_t n =
+                  spec_.outputs[o].terms.size() * (plan.kind == OutputKind::integral ? 2 : 1);
               body += "  {\n    int k;\n    for (k = 0; k < " + lit_int(n) + "; ++k) s.slot" + so +
                       "[k] = -1;\n  }\n";
             }
@@ -920,9 +919,8 @@ class Generator {
           const OutputVariable& out = spec_.outputs[o];
           for (std::size_t k = 0; k < out.terms.size(); ++k) {
             if (!plan.linear[k]) continue;
-            body += "  s.z" + so + "_" + lit_int(k) + " = " +
-                    shape_expr(out.terms[k], "0.0", "") + "; /* " + comment_text(out.terms[k].name) +
-                    " */\n";
+            body += "  s.z" + so + "_" + lit_int(k) + " = " + shape_expr(out.terms[k], "0.0", "") +
+                    "; /* " + comment_text(out.terms[k].name) + " */\n";
           }
         }
       }
@@ -942,7 +940,8 @@ class Generator {
   // ------------------------------------------------------------------ files
 
   std::string signature() const {
-    const std::string in = spec_.inputs.empty() ? "const double *in" : "const double in[" + P_ + "_N_IN]";
+    const std::string in =
+        spec_.inputs.empty() ? "const double *in" : "const double in[" + P_ + "_N_IN]";
     return "void " + p_ + "_evaluate(" + in + ", double out[" + P_ + "_N_OUT])";
   }
 
@@ -1050,11 +1049,13 @@ class Generator {
          " for scalars, spills and calls.\n"
          "   The arithmetic is fuzzy::Engine::evaluate's, operation for operation: compiled\n"
          "   without floating-point contraction into fused multiply-adds (GCC's default with\n"
-         "   -std=c99; otherwise -ffp-contract=off) it gives the engine's results bit for bit. */\n\n";
+         "   -std=c99; otherwise -ffp-contract=off) it gives the engine's results bit for bit. "
+         "*/\n\n";
     c += "#include \"" + p_ + ".h\"\n\n#include <math.h>\n\n";
     if (sweep) {
-      c += "#define " + p_ + "_MAX_BREAKPOINTS " + lit_int(std::max<std::size_t>(max_breakpoints_, 1)) +
-           "\n#define " + p_ + "_MAX_ACTS " + lit_int(std::max<std::size_t>(max_acts_, 1)) + "\n\n";
+      c += "#define " + p_ + "_MAX_BREAKPOINTS " +
+           lit_int(std::max<std::size_t>(max_breakpoints_, 1)) + "\n#define " + p_ + "_MAX_ACTS " +
+           lit_int(std::max<std::size_t>(max_acts_, 1)) + "\n\n";
     }
     c += helpers;
     c += tables_;

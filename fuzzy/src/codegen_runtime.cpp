@@ -37,8 +37,12 @@ const std::vector<Snippet>& snippets() {
        "  return v < lo ? lo : (hi < v ? hi : v);\n"
        "}\n"},
       // t-norms
-      {"tn_minimum", {"min"}, "static double P_tn_minimum(double a, double b) { return P_min(a, b); }\n"},
-      {"tn_algebraic_product", {}, "static double P_tn_algebraic_product(double a, double b) { return a * b; }\n"},
+      {"tn_minimum",
+       {"min"},
+       "static double P_tn_minimum(double a, double b) { return P_min(a, b); }\n"},
+      {"tn_algebraic_product",
+       {},
+       "static double P_tn_algebraic_product(double a, double b) { return a * b; }\n"},
       {"tn_bounded_difference",
        {"max"},
        "static double P_tn_bounded_difference(double a, double b) {\n"
@@ -70,9 +74,15 @@ const std::vector<Snippet>& snippets() {
        "  return a + b > 1.0 ? P_min(a, b) : 0.0;\n"
        "}\n"},
       // s-norms
-      {"sn_maximum", {"max"}, "static double P_sn_maximum(double a, double b) { return P_max(a, b); }\n"},
-      {"sn_algebraic_sum", {}, "static double P_sn_algebraic_sum(double a, double b) { return a + b - a * b; }\n"},
-      {"sn_bounded_sum", {"min"}, "static double P_sn_bounded_sum(double a, double b) { return P_min(1.0, a + b); }\n"},
+      {"sn_maximum",
+       {"max"},
+       "static double P_sn_maximum(double a, double b) { return P_max(a, b); }\n"},
+      {"sn_algebraic_sum",
+       {},
+       "static double P_sn_algebraic_sum(double a, double b) { return a + b - a * b; }\n"},
+      {"sn_bounded_sum",
+       {"min"},
+       "static double P_sn_bounded_sum(double a, double b) { return P_min(1.0, a + b); }\n"},
       {"sn_drastic_sum",
        {"min", "max"},
        "static double P_sn_drastic_sum(double a, double b) {\n"
@@ -105,7 +115,9 @@ const std::vector<Snippet>& snippets() {
        "static double P_sn_normalized_sum(double a, double b) {\n"
        "  return (a + b) / P_max(1.0, a + b);\n"
        "}\n"},
-      {"sn_unbounded_sum", {}, "static double P_sn_unbounded_sum(double a, double b) { return a + b; }\n"},
+      {"sn_unbounded_sum",
+       {},
+       "static double P_sn_unbounded_sum(double a, double b) { return a + b; }\n"},
       // hedges (`any` is written as the constant 1.0)
       {"h_not", {}, "static double P_h_not(double x) { return 1.0 - x; }\n"},
       {"h_very", {}, "static double P_h_very(double x) { return x * x; }\n"},
@@ -131,7 +143,8 @@ const std::vector<Snippet>& snippets() {
        "}\n"},
       {"mu_trapezoid",
        {"min"},
-       "static double P_mu_trapezoid(double x, double a, double b, double c, double d, double h) {\n"
+       "static double P_mu_trapezoid(double x, double a, double b, double c, double d, double h) "
+       "{\n"
        "  if (x < a || x > d) return 0.0;\n"
        "  if (x < b) return h * P_min(1.0, (x - a) / (b - a));\n"
        "  if (x <= c) return h;\n"
@@ -270,7 +283,8 @@ const std::vector<Snippet>& snippets() {
        {"min"},
        "static double P_mu_concave(double x, double inflection, double end, double h) {\n"
        "  if (inflection <= end) {\n"
-       "    if (x < end) return h * P_min(1.0, (end - inflection) / (2.0 * end - inflection - x));\n"
+       "    if (x < end) return h * P_min(1.0, (end - inflection) / (2.0 * end - inflection - "
+       "x));\n"
        "  } else if (x > end) {\n"
        "    return h * P_min(1.0, (inflection - end) / (inflection - 2.0 * end + x));\n"
        "  }\n"
@@ -339,7 +353,8 @@ const std::vector<Snippet>& snippets() {
        "static double P_tsk_s_shape(double w, double start, double end, double h, double min,\n"
        "                            double max) {\n"
        "  const double v = P_clamp(w / h, 0.0, 1.0), d = end - start;\n"
-       "  const double z = v <= 0.5 ? start + d * sqrt(0.5 * v) : end - d * sqrt(0.5 * (1.0 - v));\n"
+       "  const double z = v <= 0.5 ? start + d * sqrt(0.5 * v) : end - d * sqrt(0.5 * (1.0 - "
+       "v));\n"
        "  return z < min ? min : (z > max ? max : z);\n"
        "}\n"},
       {"tsk_z_shape",
@@ -347,12 +362,14 @@ const std::vector<Snippet>& snippets() {
        "static double P_tsk_z_shape(double w, double start, double end, double h, double min,\n"
        "                            double max) {\n"
        "  const double v = P_clamp(w / h, 0.0, 1.0), d = end - start;\n"
-       "  const double z = v >= 0.5 ? start + d * sqrt(0.5 * (1.0 - v)) : end - d * sqrt(0.5 * v);\n"
+       "  const double z = v >= 0.5 ? start + d * sqrt(0.5 * (1.0 - v)) : end - d * sqrt(0.5 * "
+       "v);\n"
        "  return z < min ? min : (z > max ? max : z);\n"
        "}\n"},
       {"tsk_concave",
        {"clamp"},
-       "static double P_tsk_concave(double w, double inflection, double end, double h, double min,\n"
+       "static double P_tsk_concave(double w, double inflection, double end, double h, double "
+       "min,\n"
        "                            double max) {\n"
        "  const double v = P_clamp(w / h, 0.0, 1.0);\n"
        "  double z;\n"

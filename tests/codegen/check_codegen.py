@@ -20,7 +20,7 @@ script's own generator from --seed), this:
 With --refuse FILE --expect REGEX it checks instead that `fuzzy codegen FILE` exits with
 status 1, says REGEX on stderr and writes nothing.
 
-With --example DIR --rulebase FILE it checks examples/embedded: that DIR holds what
+With --example DIR --rulebase FILE it checks examples/embedded: that DIR/generated holds what
 `fuzzy codegen FILE` writes now (the committed generated files are not stale), and that
 DIR/avoid_loop.c builds with them under the strict flags and runs to exit status 0.
 
@@ -367,13 +367,15 @@ def check_example(args):
     os.makedirs(fresh, exist_ok=True)
     run([args.fuzzy, "codegen", rulebase, "--out", fresh])
     for ext in (".h", ".c"):
-        committed = open(os.path.join(args.example, name + ext)).read()
+        committed = open(os.path.join(args.example, "generated", name + ext)).read()
         if open(os.path.join(fresh, name + ext)).read() != committed:
             raise Failure("%s%s is stale: run `fuzzy codegen %s --out %s`"
-                          % (os.path.join(args.example, name), ext, rulebase, args.example))
+                          % (os.path.join(args.example, "generated", name), ext, rulebase,
+                             os.path.join(args.example, "generated")))
     loop = os.path.join(args.work, "avoid_loop")
     run([args.cc] + STRICT + args.cflag +
-        [os.path.join(args.example, "avoid_loop.c"), os.path.join(args.example, name + ".c"),
+        [os.path.join(args.example, "avoid_loop.c"),
+         os.path.join(args.example, "generated", name + ".c"),
          "-lm", "-o", loop])
     out = run([loop])
     print(out.strip())

@@ -13,10 +13,10 @@ int main(void) {
   while (fgets(line, sizeof line, stdin) != NULL) {
     double in[CODEGEN_N_IN > 0 ? CODEGEN_N_IN : 1];
     double out[CODEGEN_N_OUT];
-    char *p = line;
+    char* p = line;
     int i;
     for (i = 0; i < CODEGEN_N_IN; ++i) {
-      char *end = NULL;
+      char* end = NULL;
       in[i] = strtod(p, &end);
       if (end == p) {
         fprintf(stderr, "checker: bad number in '%s'\n", line);

@@ -67,8 +67,9 @@ TEST(Codegen, WritesAHeaderAndASourceNamedAfterTheRulebase) {
   ASSERT_EQ(files.count("base_rule_base.h"), 1u);
   ASSERT_EQ(files.count("base_rule_base.c"), 1u);
   const std::string& h = files.at("base_rule_base.h");
-  EXPECT_TRUE(contains(h, "void base_rule_base_evaluate(const double in[BASE_RULE_BASE_N_IN], "
-                          "double out[BASE_RULE_BASE_N_OUT]);"));
+  EXPECT_TRUE(contains(h,
+                       "void base_rule_base_evaluate(const double in[BASE_RULE_BASE_N_IN], "
+                       "double out[BASE_RULE_BASE_N_OUT]);"));
   EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_N_IN 1\n"));
   EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_IN_X 0\n"));
   EXPECT_TRUE(contains(h, "#define BASE_RULE_BASE_IN_X_MAX 10.0\n"));
@@ -95,8 +96,7 @@ TEST(Codegen, TakesTheNameItIsGiven) {
 }
 
 TEST(Codegen, WritesARuleTableAsAConstantGrid) {
-  const auto files =
-      fuzzy::generate_c(fuzzy::load_json(FUZZYNAV_RULES_DIR "/uav_avoidance.json"));
+  const auto files = fuzzy::generate_c(fuzzy::load_json(FUZZYNAV_RULES_DIR "/uav_avoidance.json"));
   const std::string& c = files.at("uav_avoidance.c");
   // Table 1, row Safe: High High Medium Medium High High; the terms of v are VerySlow 0,
   // Slow 1, Medium 2, High 3. Row Danger is VerySlow throughout.
@@ -125,36 +125,41 @@ TEST(Codegen, RefusesActivationsOtherThanGeneral) {
 TEST(Codegen, RefusesWhatNeedsQuadrature) {
   fuzzy::EngineSpec spec = base();
   spec.outputs[0].terms[1] = term("hi", fuzzy::Shape::gaussian, {8, 1});
-  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/terms/1: codegen: centroid of the gaussian "
-                                      "term 'hi', not piecewise linear"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/outputs/0/terms/1: codegen: centroid of the gaussian "
+                       "term 'hi', not piecewise linear"))
       << refusal(spec);
 
   spec = base();
   spec.outputs[0].aggregation = fuzzy::SNorm::algebraic_sum;
-  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/aggregation: codegen: centroid of a set "
-                                      "aggregated by 'algebraic-sum'"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/outputs/0/aggregation: codegen: centroid of a set "
+                       "aggregated by 'algebraic-sum'"))
       << refusal(spec);
 
   spec = base();
   spec.outputs[0].defuzzifier = fuzzy::Defuzzifier::bisector;
   spec.outputs[0].aggregation.reset();
   // Not a codegen limit: the rulebase is invalid.
-  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/aggregation: defuzzifier 'bisector' needs an "
-                                      "aggregation s-norm, got none"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/outputs/0/aggregation: defuzzifier 'bisector' needs an "
+                       "aggregation s-norm, got none"))
       << refusal(spec);
 
   spec = base();
   spec.rule_blocks[0].implication = fuzzy::TNorm::einstein_product;
-  EXPECT_TRUE(contains(refusal(spec), "/rule_blocks/0/implication: codegen: centroid of 'y' "
-                                      "under the implication 'einstein-product'"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/rule_blocks/0/implication: codegen: centroid of 'y' "
+                       "under the implication 'einstein-product'"))
       << refusal(spec);
 }
 
 TEST(Codegen, RefusesSamplingLockPreviousChainsAndFuzzyliteConventions) {
   fuzzy::EngineSpec spec = base();
   spec.outputs[0].resolution = 100;
-  EXPECT_TRUE(contains(refusal(spec), "/outputs/0/resolution: codegen: centroid by midpoint "
-                                      "sampling (resolution 100)"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/outputs/0/resolution: codegen: centroid by midpoint "
+                       "sampling (resolution 100)"))
       << refusal(spec);
 
   spec = base();
@@ -164,8 +169,9 @@ TEST(Codegen, RefusesSamplingLockPreviousChainsAndFuzzyliteConventions) {
 
   spec = base();
   spec.rule_blocks[0].rules.push_back("if y is lo then y is hi");
-  EXPECT_TRUE(contains(refusal(spec), "/rule_blocks/0/rules/2: codegen: a proposition on the "
-                                      "output 'y' (a chained engine)"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/rule_blocks/0/rules/2: codegen: a proposition on the "
+                       "output 'y' (a chained engine)"))
       << refusal(spec);
 
   spec = base();
@@ -183,16 +189,18 @@ TEST(Codegen, RefusesVariablesWhoseCNamesCollide) {
   fuzzy::InputVariable other = spec.inputs[0];
   other.name = "x_max";  // TIPPER_IN_X_MAX is the range end of x
   spec.inputs.push_back(other);
-  EXPECT_TRUE(contains(refusal(spec), "/inputs/1/name: codegen: the C name "
-                                      "BASE_RULE_BASE_IN_X_MAX is taken"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/inputs/1/name: codegen: the C name "
+                       "BASE_RULE_BASE_IN_X_MAX is taken"))
       << refusal(spec);
 }
 
 TEST(Codegen, ReportsAnInvalidRulebaseAsValidateDoes) {
   fuzzy::EngineSpec spec = base();
   spec.inputs[0].terms[0].params = {5, 2, 7};
-  EXPECT_TRUE(contains(refusal(spec), "/inputs/0/terms/0/params: triangle needs a <= b <= c, "
-                                      "got [5, 2, 7]"))
+  EXPECT_TRUE(contains(refusal(spec),
+                       "/inputs/0/terms/0/params: triangle needs a <= b <= c, "
+                       "got [5, 2, 7]"))
       << refusal(spec);
 }
 
