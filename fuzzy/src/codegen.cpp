@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -225,13 +226,6 @@ class Generator {
         }
       }
       n_terms_ += in.terms.size();
-    }
-    for (std::size_t b = 0; b < spec_.rule_blocks.size(); ++b) {
-      const RuleBlock& block = spec_.rule_blocks[b];
-      if (block.enabled && block.activation.kind != Activation::Kind::general) {
-        refuse(ptr("rule_blocks", b) + "/activation",
-               "activation '" + std::string(to_string(block.activation.kind)) + "'");
-      }
     }
     for (std::size_t r = 0; r < rules_.size(); ++r) {
       check_expression(rules_[r].antecedent, sources_[r].pointer);
@@ -511,7 +505,10 @@ class Generator {
     return out;
   }
 
-  std::string rule_code(std::size_t r) {
+  /// A rule of a `general` block: its strength, and its consequents when it is > 0. With
+  /// `store` (a block with another activation method), its strength into sw[*store]
+  /// instead (0 when it is not > 0: every method ignores those rules).
+  std::string rule_code(std::size_t r, std::optional<std::size_t> store = std::nullopt) {
     const ResolvedRule& rr = rules_[r];
     const RuleBlock& b = spec_.rule_blocks[rr.block];
     std::string out =
@@ -544,7 +541,66 @@ class Generator {
       out += "    w = " + weight + "t[0];\n";
       max_temps_ = std::max(max_temps_, depth);
     }
-    out += "    if (w > 0.0) {\n" + consequents(rr, b, "      ") + "    }\n  }\n";
+    if (store) {
+      out += "    sw[" + lit_int(*store) + "] = w > 0.0 ? w : 0.0;\n  }\n";
+    } else {
+      out += "    if (w > 0.0) {\n" + consequents(rr, b, "      ") + "    }\n  }\n";
+    }
+    return out;
+  }
+
+  /// A block whose activation method chooses among its rules once all their strengths are
+  /// known (detail::activate): strengths, the choice, then the chosen rules in rule order.
+  std::string chosen_block_code(std::size_t b, std::size_t first, std::size_t end) {
+    const RuleBlock& block = spec_.rule_blocks[b];
+    const Activation& a = block.activation;
+    const std::size_t n = end - first;
+    std::string out = "  {\n    double sw[" + lit_int(n) + "], act[" + lit_int(n) + "];\n";
+    out += "    int k;\n    for (k = 0; k < " + lit_int(n) + "; ++k) sw[k] = 0.0;\n";
+    for (std::size_t r = first; r < end; ++r) {
+      std::string code = rule_code(r, r - first);
+      // Indent the rule's code into the block's scope.
+      std::string indented;
+      std::size_t pos = 0;
+      while (pos < code.size()) {
+        const std::size_t eol = code.find('\n', pos);
+        indented += "  " + code.substr(pos, eol - pos + 1);
+        pos = eol + 1;
+      }
+      out += indented;
+    }
+    int kind = 6;
+    switch (a.kind) {
+      case Activation::Kind::first:
+        kind = 1;
+        break;
+      case Activation::Kind::last:
+        kind = 2;
+        break;
+      case Activation::Kind::highest:
+        kind = 3;
+        break;
+      case Activation::Kind::lowest:
+        kind = 4;
+        break;
+      case Activation::Kind::proportional:
+        kind = 5;
+        break;
+      default:
+        break;
+    }
+    out += "    " + fn(cg::k_activate) + "(" + std::to_string(kind) + ", sw, act, " + lit_int(n) +
+           ", " + std::to_string(a.count) + ", " + lit(a.threshold) + ", " +
+           std::to_string(static_cast<int>(a.comparison)) + "); /* " +
+           std::string(to_string(a.kind)) + " */\n";
+    for (std::size_t r = first; r < end; ++r) {
+      const std::string fire = consequents(rules_[r], block, "      ");
+      if (fire.empty()) continue;  // every consequent on a disabled output
+      out += "    if (act[" + lit_int(r - first) + "] > 0.0) {\n      const double w = act[" +
+             lit_int(r - first) + "];\n" + fire + "    }\n";
+    }
+    out += "  }\n";
+    chosen_bytes_ += 16 * n;
     return out;
   }
 
@@ -772,11 +828,14 @@ class Generator {
                     : "s.w" + so + " > 0.0 ? s.wz" + so + " / s.w" + so + " : NAN";
         break;
       case OutputKind::weighted_merged: {
-        code += "    if (s.n" + so + " > 0) {\n      double wz = 0.0, ws = 0.0;\n      int j;\n";
+        const bool average = out.defuzzifier != Defuzzifier::weighted_sum;
+        code += "    if (s.n" + so + " > 0) {\n      double wz = 0.0" +
+                std::string(average ? ", ws = 0.0" : "") + ";\n      int j;\n";
         code += "      for (j = 0; j < s.n" + so + "; ++j) {\n";
         code += "        wz += s.d" + so + "[j] * " + p_ + "_z" + so + "(&s, s.t" + so +
                 "[j], s.d" + so + "[j]);\n";
-        code += "        ws += s.d" + so + "[j];\n      }\n";
+        if (average) code += "        ws += s.d" + so + "[j];\n";
+        code += "      }\n";
         code +=
             "      y = " +
             std::string(out.defuzzifier == Defuzzifier::weighted_sum ? "wz"
@@ -841,6 +900,12 @@ class Generator {
                std::string(to_string(block.implication)) + " */\n";
       std::size_t r = 0;
       while (r < rules_.size() && sources_[r].block != b) ++r;
+      if (block.activation.kind != Activation::Kind::general) {
+        std::size_t end = r;
+        while (end < rules_.size() && sources_[end].block == b) ++end;
+        if (end > r) rules += chosen_block_code(b, r, end);
+        continue;
+      }
       while (r < rules_.size() && sources_[r].block == b) {
         if (!sources_[r].table) {
           rules += rule_code(r);
@@ -863,7 +928,8 @@ class Generator {
     const std::size_t n_in = spec_.inputs.size();
     body += "  double x[" + lit_int(std::max<std::size_t>(n_in, 1)) + "];\n";
     body += "  double m[" + lit_int(std::max<std::size_t>(n_terms_, 1)) + "] = {0.0};\n";
-    if (has_state()) body += "  struct " + p_ + "_state s;\n";
+    // Zeroed: every field is set before it is read, but a compiler cannot always tell.
+    if (has_state()) body += "  struct " + p_ + "_state s = {0};\n";
     body += "\n  /* inputs";
     bool any_lock = false;
     for (const InputVariable& in : spec_.inputs) any_lock = any_lock || in.lock_range;
@@ -1028,7 +1094,7 @@ class Generator {
     }
     const std::size_t evaluate_bytes = 8 * std::max<std::size_t>(spec_.inputs.size(), 1) +
                                        8 * std::max<std::size_t>(n_terms_, 1) + state_bytes +
-                                       8 * max_temps_;
+                                       8 * max_temps_ + chosen_bytes_;
     const bool sweep = max_acts_ > 0;
     const std::size_t sweep_bytes = sweep ? 8 * max_breakpoints_ + 20 * max_acts_ + 256 : 0;
     const std::size_t margin = 1024;
@@ -1077,7 +1143,7 @@ class Generator {
   std::vector<bool> fired_;
   std::set<std::string> needed_;
   std::string tables_;
-  std::size_t max_breakpoints_ = 0, max_acts_ = 0, max_temps_ = 0;
+  std::size_t max_breakpoints_ = 0, max_acts_ = 0, max_temps_ = 0, chosen_bytes_ = 0;
   std::size_t stack_bound_ = 0;
 };
 

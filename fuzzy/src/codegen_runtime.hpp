@@ -30,6 +30,10 @@ inline constexpr std::string_view k_pl_centroid = "pl_centroid";
 inline constexpr std::string_view k_pl_bisector = "pl_bisector";
 inline constexpr std::string_view k_pl_maximum = "pl_maximum";
 inline constexpr std::string_view k_clamp = "clamp";
+/// detail::activate: `P_activate(kind, strengths, act, n, count, threshold, comparison)`,
+/// kind 1 first, 2 last, 3 highest, 4 lowest, 5 proportional, 6 threshold; comparison the
+/// value of Activation::Comparison (0 <, 1 <=, 2 ==, 3 !=, 4 >=, 5 >).
+inline constexpr std::string_view k_activate = "activate";
 
 /// The C text of the helpers `needed` and of everything they call, in an order where each
 /// comes after what it calls; every `P_` of the snippets replaced by `prefix` + "_".

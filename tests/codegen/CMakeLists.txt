@@ -17,9 +17,16 @@ endif()
 # The generated code is C: the tests need a C compiler (gcc, from build-essential).
 find_program(FUZZYNAV_CODEGEN_CC NAMES cc gcc clang REQUIRED)
 
+# Where clang is installed (the fuzz preset's compiler), the generated sources must compile
+# warning-free with it too.
+find_program(FUZZYNAV_CODEGEN_CLANG NAMES clang)
+
 set(script "${CMAKE_CURRENT_SOURCE_DIR}/check_codegen.py")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(common --fuzzy "$<TARGET_FILE:fuzzy_cli>" --cc "${FUZZYNAV_CODEGEN_CC}")
+if(FUZZYNAV_CODEGEN_CLANG AND NOT FUZZYNAV_CODEGEN_CLANG STREQUAL FUZZYNAV_CODEGEN_CC)
+  list(APPEND common --also-cc "${FUZZYNAV_CODEGEN_CLANG}")
+endif()
 if(FUZZYNAV_SANITIZE)
   list(APPEND common --cflag=-fsanitize=address,undefined,float-cast-overflow
        --cflag=-fno-sanitize-recover=all --cflag=-fno-omit-frame-pointer)

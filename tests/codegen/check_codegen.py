@@ -8,7 +8,8 @@ script's own generator from --seed), this:
 2. checks the source: it includes only its header and <math.h>, calls no allocator, and
    every file-scope `static` is const or a function;
 3. compiles it with `cc -std=c99 -pedantic -Wall -Wextra -Werror` (plus --cflag flags: the
-   sanitizers in the asan build) and links it into checker.c;
+   sanitizers in the asan build) and links it into checker.c; with --also-cc, compiles it
+   with that compiler too (clang), under the same flags;
 4. with --check-stack, compiles it with -fstack-usage and checks that every frame is bounded
    and that the frames of all its functions together stay within the worst-case stack the
    file states (a call chain uses at most all of them: nothing recurses);
@@ -195,9 +196,20 @@ def random_rulebase(rng, index):
             rules.append(rule)
         block = {"name": "b%d" % b, "and": rng.choice(T_NORMS), "or": rng.choice(S_NORMS),
                  "implication": rng.choice(["minimum", "algebraic-product"]),
-                 "activation": "general", "rules": rules}
+                 "rules": rules}
         if rng.random() < 0.08:
             block["enabled"] = False
+        if rng.random() < 0.35:
+            method = rng.choice(["first", "last", "highest", "lowest", "proportional",
+                                 "threshold"])
+            activation = {"method": method}
+            if method in ("first", "last", "highest", "lowest"):
+                activation["count"] = rng.randint(1, 3)
+            if method in ("first", "last", "threshold"):
+                activation["threshold"] = round(rng.uniform(0, 0.6), 2)
+            if method == "threshold":
+                activation["comparison"] = rng.choice(["<", "<=", "==", "!=", ">=", ">"])
+            block["activation"] = activation
         if n_in >= 2 and rng.random() < 0.5:
             o = rng.randrange(len(outputs))
             rows, cols = inputs[0]["terms"], inputs[1]["terms"]
@@ -330,6 +342,9 @@ def check_rulebase(args, path, label, rng, count):
         if total > stated:
             raise Failure("%s: the frames add up to %d bytes, more than the %d stated"
                           % (su, total, stated))
+    for cc in args.also_cc:
+        # Another compiler's warnings: the same strict flags, compiled only.
+        run([cc] + STRICT + ["-c", source, "-o", os.path.join(work, name + ".other.o")])
     checker = os.path.join(work, "checker")
     run([args.cc] + STRICT + args.cflag +
         ["-I", work, '-DCODEGEN_HEADER="%s.h"' % name, "-DCODEGEN_EVALUATE=%s_evaluate" % name,
@@ -395,6 +410,8 @@ def main():
     parser.add_argument("--count", type=int, default=1500, help="random rows per kind")
     parser.add_argument("--cflag", action="append", default=[])
     parser.add_argument("--check-stack", action="store_true")
+    parser.add_argument("--also-cc", action="append", default=[],
+                        help="another C compiler that must compile the source warning-free")
     parser.add_argument("--refuse", help="a rulebase that codegen must refuse")
     parser.add_argument("--example", help="the folder of the embedded example")
     parser.add_argument("--expect", help="with --refuse: a regular expression of the message")

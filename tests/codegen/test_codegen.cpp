@@ -115,11 +115,17 @@ TEST(Codegen, RefusesFunctionTerms) {
       << refusal(spec);
 }
 
-TEST(Codegen, RefusesActivationsOtherThanGeneral) {
+TEST(Codegen, ChoosesTheRulesOfOtherActivationMethodsAfterTheirStrengths) {
   fuzzy::EngineSpec spec = base();
   spec.rule_blocks[0].activation.kind = fuzzy::Activation::Kind::highest;
-  EXPECT_TRUE(contains(refusal(spec), "/rule_blocks/0/activation: codegen: activation 'highest'"))
-      << refusal(spec);
+  spec.rule_blocks[0].activation.count = 2;
+  const std::string c = fuzzy::generate_c(spec).at("base_rule_base.c");
+  // Both strengths first, then the choice (kind 3: highest, 2 rules, count 2), then each
+  // chosen rule's consequents in rule order.
+  EXPECT_TRUE(contains(c, "sw[1] = w > 0.0 ? w : 0.0;")) << c;
+  EXPECT_TRUE(contains(c, "base_rule_base_activate(3, sw, act, 2, 2, 0.0, 4); /* highest */"))
+      << c;
+  EXPECT_TRUE(contains(c, "if (act[1] > 0.0) {")) << c;
 }
 
 TEST(Codegen, RefusesWhatNeedsQuadrature) {

@@ -103,7 +103,7 @@ static void uav_avoidance_fire1(struct uav_avoidance_state *s, int k, double d) 
 void uav_avoidance_evaluate(const double in[UAV_AVOIDANCE_N_IN], double out[UAV_AVOIDANCE_N_OUT]) {
   double x[2];
   double m[10] = {0.0};
-  struct uav_avoidance_state s;
+  struct uav_avoidance_state s = {0};
 
   /* inputs, clamped to their ranges where lock_range (NaN stays NaN) */
   x[0] = isnan(in[0]) ? in[0] : uav_avoidance_clamp(in[0], 0.0, 300.0); /* d */
