@@ -29,6 +29,7 @@
 
 #include "codegen_runtime.hpp"
 #include "compiled_term.hpp"
+#include "function.hpp"
 #include "resolved.hpp"
 
 namespace fuzzy {
@@ -219,12 +220,8 @@ class Generator {
     for (std::size_t i = 0; i < spec_.inputs.size(); ++i) {
       term_offset_.push_back(n_terms_);
       const InputVariable& in = spec_.inputs[i];
-      for (std::size_t t = 0; t < in.terms.size(); ++t) {
-        if (in.terms[t].shape == Shape::function) {
-          refuse(ptr("inputs", i) + ptr("terms", t),
-                 "the function term '" + in.terms[t].name + "'");
-        }
-      }
+      for (const Term& t : in.terms)
+        input_functions_ = input_functions_ || t.shape == Shape::function;
       n_terms_ += in.terms.size();
     }
     for (std::size_t r = 0; r < rules_.size(); ++r) {
@@ -254,10 +251,8 @@ class Generator {
       if (out.lock_previous) {
         refuse(base + "/lock_previous", "lock-previous (the caller's previous outputs)");
       }
-      for (std::size_t t = 0; t < out.terms.size(); ++t) {
-        if (out.terms[t].shape == Shape::function) {
-          refuse(base + ptr("terms", t), "the function term '" + out.terms[t].name + "'");
-        }
+      for (const Term& t : out.terms) {
+        output_functions_ = output_functions_ || t.shape == Shape::function;
       }
       if (targets[o].empty()) {
         plan.kind = OutputKind::untargeted;
@@ -265,7 +260,13 @@ class Generator {
         continue;
       }
       if (!is_integral(out.defuzzifier)) {
-        plan.kind = out.aggregation ? OutputKind::weighted_merged : OutputKind::weighted_sum;
+        // A function term may read the outputs defuzzified before this one: its value is
+        // taken at defuzzification (as the engine does), so the activations are kept.
+        bool functions = false;
+        for (const Term& t : out.terms) functions = functions || t.shape == Shape::function;
+        plan.kind =
+            out.aggregation || functions ? OutputKind::weighted_merged : OutputKind::weighted_sum;
+        plan.merge = out.aggregation.has_value();
         for (const Term& t : out.terms) {
           bool tsk = out.weighted_type == WeightedType::tsukamoto;
           if (out.weighted_type == WeightedType::automatic) tsk = !is_takagi_sugeno(t.shape);
@@ -274,7 +275,7 @@ class Generator {
         }
         std::set<std::size_t> terms;
         for (const auto& [term, implication] : targets[o]) terms.insert(term);
-        plan.capacity = terms.size();
+        plan.capacity = plan.merge ? terms.size() : targets[o].size();
         plans_.push_back(plan);
         continue;
       }
@@ -364,9 +365,16 @@ class Generator {
   }
 
   /// `term`'s membership at `x` (`array` names its static x/y table when discrete).
-  std::string shape_expr(const Term& term, const std::string& x, const std::string& array) {
+  std::string shape_expr(const Term& term, const std::string& x, const std::string& array,
+                         const std::string& vars = "v", bool output = false) {
     const double h = term.height;
     switch (term.shape) {
+      case Shape::function: {
+        const std::string name = p_ + "_fn" + array.substr(4);  // P_xy_in0_1 -> NAME_fn_in0_1
+        functions_ += function_code(term, name, output);
+        const std::string call = name + "(" + x + ", " + vars + ")";
+        return h == 1.0 ? call : lit(h) + " * " + call;
+      }
       case Shape::constant:
         return lit(h * term.params[0]);
       case Shape::linear: {
@@ -394,6 +402,104 @@ class Generator {
         return call + ", " + lit(h) + ")";
       }
     }
+  }
+
+  /// A `function` term's expression as a C function of x and of the variables v[] (the
+  /// inputs, then the outputs): the engine's compiled postfix program (function.cpp)
+  /// unrolled, one temporary per stack slot.
+  std::string function_code(const Term& term, const std::string& name, bool output) {
+    std::vector<std::string> names;
+    for (const InputVariable& in : spec_.inputs) names.push_back(in.name);
+    if (output) {
+      for (const OutputVariable& out : spec_.outputs) names.push_back(out.name);
+    }
+    std::vector<double> program;
+    (void)detail::compile_function(term.expression, names, program);
+    // The opcodes and function codes of function.cpp, in its order.
+    static constexpr std::array<std::string_view, 23> k_unary = {
+        "-",    "!",    "acos",  "asin",  "atan",  "ceil",  "cos",  "cosh",
+        "exp",  "fabs", "floor", "log",   "log10", "round", "sin",  "sinh",
+        "sqrt", "tan",  "tanh",  "log1p", "acosh", "asinh", "atanh"};
+    static constexpr std::array<std::string_view, 17> k_binary = {
+        "+",  "-",  "*",  "/",   "fmod", "pow",   "<",    "<=",  ">",
+        ">=", "==", "!=", "and", "or",   "atan2", "fmin", "fmax"};
+    std::string body;
+    std::size_t top = 0, depth = 0;
+    const auto slot = [](std::size_t k) { return "t" + std::to_string(k); };
+    bool broken = false;
+    for (std::size_t i = 0; i + 1 < program.size(); i += 2) {
+      const int op = static_cast<int>(program[i]);
+      const double arg = program[i + 1];
+      const int code = static_cast<int>(arg);
+      switch (op) {
+        case 0:
+          body += "  " + slot(top++) + " = " + lit(arg) + ";\n";
+          break;
+        case 1:
+          body += "  " + slot(top++) + " = x;\n";
+          break;
+        case 2:
+          body += "  " + slot(top++) + " = v[" + std::to_string(code) + "];\n";
+          break;
+        case 3: {
+          if (top < 1 || code < 0 || code >= static_cast<int>(k_unary.size())) {
+            broken = true;
+            break;
+          }
+          const std::string a = slot(top - 1);
+          const std::string_view f = k_unary[static_cast<std::size_t>(code)];
+          std::string e;
+          if (f == "-") {
+            e = "-" + a;
+          } else if (f == "!") {
+            e = "(" + a + " != 1.0) ? 1.0 : 0.0";
+          } else {
+            e = std::string(f) + "(" + a + ")";
+          }
+          body += "  " + a + " = " + e + ";\n";
+          break;
+        }
+        case 4: {
+          if (top < 2 || code < 0 || code >= static_cast<int>(k_binary.size())) {
+            broken = true;
+            break;
+          }
+          --top;
+          const std::string a = slot(top - 1), b = slot(top);
+          const std::string_view f = k_binary[static_cast<std::size_t>(code)];
+          std::string e;
+          if (f == "+" || f == "-" || f == "*" || f == "/") {
+            e = a + " " + std::string(f) + " " + b;
+          } else if (f == "<" || f == "<=" || f == ">" || f == ">=" || f == "==" || f == "!=") {
+            e = "(" + a + " " + std::string(f) + " " + b + ") ? 1.0 : 0.0";
+          } else if (f == "and") {
+            e = "(" + a + " == 1.0 && " + b + " == 1.0) ? 1.0 : 0.0";
+          } else if (f == "or") {
+            e = "(" + a + " == 1.0 || " + b + " == 1.0) ? 1.0 : 0.0";
+          } else {
+            e = std::string(f) + "(" + a + ", " + b + ")";
+          }
+          body += "  " + a + " = " + e + ";\n";
+          break;
+        }
+        default:
+          broken = true;
+          break;
+      }
+      depth = std::max(depth, top);
+      if (broken) break;
+    }
+    std::string out = "/* " + comment_text(term.name) + ": " + comment_text(term.expression) +
+                      " */\nstatic double " + name + "(double x, const double *v) {\n";
+    if (depth > 0) {
+      out += "  double ";
+      for (std::size_t k = 0; k < depth; ++k) out += (k ? ", " : "") + slot(k);
+      out += ";\n";
+    }
+    out += "  (void)x;\n  (void)v;\n" + body;
+    out += top == 1 && !broken ? "  return t0;\n}\n\n" : "  return NAN;\n}\n\n";
+    function_temps_ += 8 * depth;
+    return out;
   }
 
   /// A proposition's degree: the membership with its hedges, right to left.
@@ -698,6 +804,10 @@ class Generator {
   /// The per-output state fields and the fire/z functions.
   std::string output_support(std::string& fields) {
     std::string code;
+    if (output_functions_) {
+      fields += "  double v[" + lit_int(spec_.inputs.size() + spec_.outputs.size()) +
+                "]; /* the inputs, then the outputs defuzzified so far */\n";
+    }
     for (std::size_t o = 0; o < spec_.outputs.size(); ++o) {
       const OutputPlan& plan = plans_[o];
       const OutputVariable& out = spec_.outputs[o];
@@ -716,7 +826,7 @@ class Generator {
           if (merged) {
             fields += "  int t" + so + "[" + lit_int(plan.capacity) + "];\n";
             fields += "  double d" + so + "[" + lit_int(plan.capacity) + "];\n";
-            fields += "  int slot" + so + "[" + lit_int(out.terms.size()) + "];\n";
+            if (plan.merge) fields += "  int slot" + so + "[" + lit_int(out.terms.size()) + "];\n";
           } else {
             fields += "  double wz" + so + ", w" + so + ";\n";
           }
@@ -741,7 +851,7 @@ class Generator {
             } else if (plan.linear[k]) {
               value = "s->z" + so + "_" + lit_int(k);
             } else {
-              value = shape_expr(t, "d", "P_xy_out" + so + "_" + lit_int(k));
+              value = shape_expr(t, "d", "P_xy_out" + so + "_" + lit_int(k), "s->v", true);
             }
             z += "    case " + lit_int(k) + ":\n      return " + value + "; /* " +
                  comment_text(t.name) + " */\n";
@@ -751,7 +861,10 @@ class Generator {
           if (!fired_[o]) break;
           code += header + "an activation of term k to d > 0 */\n";
           code += "static void " + fire + "(struct " + p_ + "_state *s, int k, double d) {\n";
-          if (merged) {
+          if (merged && !plan.merge) {
+            code += "  const int j = s->n" + so + "++;\n  s->t" + so + "[j] = k;\n  s->d" + so +
+                    "[j] = d;\n";
+          } else if (merged) {
             code += "  int j = s->slot" + so + "[k];\n";
             code += "  if (j >= 0) {\n    s->d" + so + "[j] = " + fn(cg::helper(*out.aggregation)) +
                     "(s->d" + so + "[j], d);\n    return;\n  }\n";
@@ -882,7 +995,11 @@ class Generator {
       code += "    if (!isnan(y)) y = " + fn(cg::k_clamp) + "(y, " + lit(out.min) + ", " +
               lit(out.max) + ");\n";
     }
-    code += "    out[" + so + "] = y;\n  }\n";
+    code += "    out[" + so + "] = y;\n";
+    if (output_functions_ && has_state()) {
+      code += "    s.v[" + lit_int(spec_.inputs.size() + o) + "] = y; /* for function terms */\n";
+    }
+    code += "  }\n";
     return code;
   }
 
@@ -945,6 +1062,25 @@ class Generator {
         body += "  " + xi + " = in[" + lit_int(i) + "]; /* " + comment_text(in.name) + " */\n";
       }
     }
+    const std::size_t n_vars = spec_.inputs.size() + spec_.outputs.size();
+    if (input_functions_) {
+      // What function terms of the inputs read: the inputs, then the outputs (NaN here).
+      body += "  double v[" + lit_int(n_vars) + "];\n";
+      for (std::size_t i = 0; i < n_in; ++i) {
+        body += "  v[" + lit_int(i) + "] = x[" + lit_int(i) + "];\n";
+      }
+      for (std::size_t o = 0; o < spec_.outputs.size(); ++o) {
+        body += "  v[" + lit_int(n_in + o) + "] = NAN;\n";
+      }
+    }
+    if (output_functions_ && has_state()) {
+      for (std::size_t i = 0; i < n_in; ++i) {
+        body += "  s.v[" + lit_int(i) + "] = x[" + lit_int(i) + "];\n";
+      }
+      for (std::size_t o = 0; o < spec_.outputs.size(); ++o) {
+        body += "  s.v[" + lit_int(n_in + o) + "] = NAN;\n";
+      }
+    }
     body += "  (void)in;\n  (void)x;\n  (void)m;\n";
     body += "\n  /* memberships of the input terms (0 for a NaN input) */\n";
     for (std::size_t i = 0; i < n_in; ++i) {
@@ -969,7 +1105,7 @@ class Generator {
           case OutputKind::weighted_merged:
           case OutputKind::integral: {
             body += "  s.n" + so + " = 0;\n";
-            const bool slots = plan.kind == OutputKind::weighted_merged || plan.merge;
+            const bool slots = plan.merge;
             if (slots) {
               const std::size_t n =
                   spec_.outputs[o].terms.size() * (plan.kind == OutputKind::integral ? 2 : 1);
@@ -1094,7 +1230,8 @@ class Generator {
     }
     const std::size_t evaluate_bytes = 8 * std::max<std::size_t>(spec_.inputs.size(), 1) +
                                        8 * std::max<std::size_t>(n_terms_, 1) + state_bytes +
-                                       8 * max_temps_ + chosen_bytes_;
+                                       8 * max_temps_ + chosen_bytes_ + function_temps_ +
+                                       16 * (spec_.inputs.size() + spec_.outputs.size());
     const bool sweep = max_acts_ > 0;
     const std::size_t sweep_bytes = sweep ? 8 * max_breakpoints_ + 20 * max_acts_ + 256 : 0;
     const std::size_t margin = 1024;
@@ -1126,6 +1263,7 @@ class Generator {
     c += helpers;
     c += tables_;
     if (!tables_.empty()) c += "\n";
+    c += functions_;
     c += state;
     c += support;
     c += signature() + " {\n" + body + "}\n";
@@ -1144,6 +1282,9 @@ class Generator {
   std::set<std::string> needed_;
   std::string tables_;
   std::size_t max_breakpoints_ = 0, max_acts_ = 0, max_temps_ = 0, chosen_bytes_ = 0;
+  std::string functions_;
+  std::size_t function_temps_ = 0;
+  bool input_functions_ = false, output_functions_ = false;
   std::size_t stack_bound_ = 0;
 };
 

@@ -1,6 +1,6 @@
 # Tests of fuzzy::generate_c and `fuzzy codegen` (docs/codegen.md):
 # - test_codegen: the files, names and refusals at the API level;
-# - codegen.rules.<name>: every rulebase in rules/ generated, compiled with the system C
+# - codegen.rules.<name>: every rulebase in rules/ (and data/function_term.json) generated, compiled with the system C
 #   compiler (-std=c99 -pedantic -Wall -Wextra -Werror; under ASan + UBSan in the asan
 #   build), and compared with Engine::evaluate bit for bit on thousands of inputs
 #   (check_codegen.py); outside the sanitizer build also the stated worst-case stack
@@ -36,6 +36,8 @@ endif()
 
 file(GLOB rulebases CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/rules/*.json")
 list(FILTER rulebases EXCLUDE REGEX "rulebase\\.schema\\.json$")
+# And the data files the generator must accept (a function term among them).
+list(APPEND rulebases "${CMAKE_CURRENT_SOURCE_DIR}/data/function_term.json")
 foreach(rulebase IN LISTS rulebases)
   get_filename_component(stem "${rulebase}" NAME_WE)
   add_test(NAME codegen.rules.${stem}
@@ -53,7 +55,7 @@ foreach(k IN ITEMS 0 1)
 endforeach()
 
 foreach(case IN ITEMS
-        "function_term|/inputs/0/terms/1: codegen: the function term 'ramp' is not generated yet"
+        "chained_output|/rule_blocks/0/rules/1: codegen: a proposition on the output 'y' \\(a chained engine\\) is not generated yet"
         "gaussian_centroid|/outputs/0/terms/0: codegen: centroid of the gaussian term 'a'")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 what)

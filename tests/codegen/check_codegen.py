@@ -116,6 +116,35 @@ def random_term(rng, name, shape, lo, hi, n_inputs, height=True):
     return t
 
 
+def input_expression(rng, lo, hi, variable, n_in):
+    c = round(rng.uniform(lo, hi), 3)
+    d = round(c + rng.uniform(0.1, 0.5) * (hi - lo), 3)
+    w = round(rng.uniform(0.05, 0.5) * (hi - lo), 3)
+    j = rng.randrange(n_in)
+    return rng.choice([
+        "max(0, 1 - fabs(x - %g) / %g)" % (c, w),
+        "exp(-(x - %g) ^ 2 / %g)" % (c, w * w),
+        "(x > %g) and (x < %g)" % (c, d),
+        "sin(x) ^ 2",
+        "fmod(fabs(x), %g) / %g" % (w, w),
+        "min(1, max(0, (x - %g) / %g)) * (in%d == in%d)" % (c, w, j, j),
+        "!(x >= %g) or x == %g" % (c, d),
+        "round(x) / 1000 + 0.5",
+        "x / (%g + fabs(in%d))" % (w, j),
+    ])
+
+
+def output_expression(rng, lo, hi, o, n_in):
+    a = round(rng.uniform(-1, 1), 3)
+    b = round(rng.uniform(lo, hi), 3)
+    j = rng.randrange(n_in)
+    choices = ["%g * in%d + %g" % (a, j, b), "x * %g + %g" % (a, b),
+               "pow(fabs(in%d), 0.5) + %g" % (j, b), "atan2(in%d, x) + %g" % (j, b)]
+    if o > 0:
+        choices.append("out%d * %g + %g" % (rng.randrange(o), a, b))
+    return rng.choice(choices)
+
+
 def random_rulebase(rng, index):
     n_in = rng.randint(1, 3)
     inputs = []
@@ -128,6 +157,10 @@ def random_rulebase(rng, index):
                        "lock_range": rng.random() < 0.3, "terms": terms})
         if rng.random() < 0.08:
             inputs[-1]["enabled"] = False
+        if rng.random() < 0.2:
+            k = rng.randrange(len(terms))
+            terms[k] = {"name": "t%d" % k, "shape": "function",
+                        "expression": input_expression(rng, lo, hi, i, n_in)}
     outputs = []
     for o in range(rng.randint(1, 2)):
         lo = round(rng.uniform(-20, 20), 2)
@@ -146,6 +179,10 @@ def random_rulebase(rng, index):
                     t["params"] = [round(rng.uniform(lo, hi), 3)]
             if rng.random() < 0.2:
                 out["weighted_type"] = "takagi-sugeno"
+            if rng.random() < 0.3:
+                k = rng.randrange(n_terms)
+                out["terms"][k] = {"name": "u%d" % k, "shape": "function",
+                                   "expression": output_expression(rng, lo, hi, o, n_in)}
         elif kind == "tsukamoto":
             out["defuzzifier"] = rng.choice(["weighted-average", "weighted-sum"])
             out["aggregation"] = None if rng.random() < 0.6 else rng.choice(S_NORMS)

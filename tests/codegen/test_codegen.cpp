@@ -106,13 +106,20 @@ TEST(Codegen, WritesARuleTableAsAConstantGrid) {
   EXPECT_TRUE(contains(c, "if (col[c] == 0.0 || cell[r][c] < 0) continue;"));
 }
 
-TEST(Codegen, RefusesFunctionTerms) {
+TEST(Codegen, WritesAFunctionTermAsStraightLineCode) {
   fuzzy::EngineSpec spec = base();
   fuzzy::Term f = term("f", fuzzy::Shape::function, {});
   f.expression = "x / 10";
   spec.inputs[0].terms.push_back(f);
-  EXPECT_TRUE(contains(refusal(spec), "/inputs/0/terms/2: codegen: the function term 'f'"))
-      << refusal(spec);
+  spec.rule_blocks[0].rules.push_back("if x is f then y is hi");
+  const std::string c = fuzzy::generate_c(spec).at("base_rule_base.c");
+  // The engine's postfix program, one temporary per stack slot: x, 10, divide.
+  EXPECT_TRUE(contains(c,
+                       "static double base_rule_base_fn_in0_2(double x, const double *v) {\n"
+                       "  double t0, t1;\n  (void)x;\n  (void)v;\n  t0 = x;\n  t1 = 10.0;\n"
+                       "  t0 = t0 / t1;\n  return t0;\n}"))
+      << c;
+  EXPECT_TRUE(contains(c, "m[2] = base_rule_base_fn_in0_2(x[0], v);")) << c;
 }
 
 TEST(Codegen, ChoosesTheRulesOfOtherActivationMethodsAfterTheirStrengths) {
@@ -123,8 +130,7 @@ TEST(Codegen, ChoosesTheRulesOfOtherActivationMethodsAfterTheirStrengths) {
   // Both strengths first, then the choice (kind 3: highest, 2 rules, count 2), then each
   // chosen rule's consequents in rule order.
   EXPECT_TRUE(contains(c, "sw[1] = w > 0.0 ? w : 0.0;")) << c;
-  EXPECT_TRUE(contains(c, "base_rule_base_activate(3, sw, act, 2, 2, 0.0, 4); /* highest */"))
-      << c;
+  EXPECT_TRUE(contains(c, "base_rule_base_activate(3, sw, act, 2, 2, 0.0, 4); /* highest */")) << c;
   EXPECT_TRUE(contains(c, "if (act[1] > 0.0) {")) << c;
 }
 

@@ -3,7 +3,7 @@
 
    C99; includes only <math.h>. No heap, no recursion, no mutable global (every
    static is const).
-   Worst-case stack of uav_avoidance_evaluate: 1168 bytes: 144 of its arrays and state,
+   Worst-case stack of uav_avoidance_evaluate: 1232 bytes: 208 of its arrays and state,
    1024 for scalars, spills and calls.
    The arithmetic is fuzzy::Engine::evaluate's, operation for operation: compiled
    without floating-point contraction into fused multiply-adds (GCC's default with

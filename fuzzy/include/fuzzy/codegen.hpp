@@ -32,7 +32,8 @@ struct CodegenOptions {
 /// lists what is generated and how that is tested).
 /// @throws Error when `spec` is invalid (as `validate`) or uses a construct that is not
 ///   generated yet; the message starts with the JSON pointer of the construct and names it
-///   (`/outputs/0: codegen: centroid of the non-piecewise-linear term 'x' (gaussian) ...`).
+///   (`/outputs/0/terms/1: codegen: centroid of the gaussian term 'hi', not piecewise linear
+///   (adaptive quadrature) is not generated yet (docs/codegen.md)`).
 [[nodiscard]] std::map<std::string, std::string> generate_c(const EngineSpec& spec,
                                                             const CodegenOptions& options = {});
 

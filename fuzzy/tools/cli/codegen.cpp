@@ -27,7 +27,7 @@ const std::string_view k_codegen_usage =
     "..._MIN, ..._MAX); DIR/NAME.c defines it with <math.h> alone: no heap, no recursion,\n"
     "no mutable global, its worst-case stack stated in a comment. It computes what\n"
     "`fuzzy eval` computes, bit for bit (docs/codegen.md). A construct that is not\n"
-    "generated yet (a function term, a centroid that needs quadrature, ...) is an error\n"
+    "generated yet (a centroid that needs quadrature, a chained output, ...) is an error\n"
     "naming it and its place: exit 1, nothing written.\n"
     "Both files are generated before either is written; each is replaced atomically, as\n"
     "convert writes OUT. DIR is created when missing (its parent must exist).\n"
