@@ -74,3 +74,15 @@ add_test(NAME codegen.example_embedded
                  --example "${PROJECT_SOURCE_DIR}/examples/embedded"
                  --rulebase "${PROJECT_SOURCE_DIR}/rules/uav_avoidance.json")
 set_tests_properties(codegen.example_embedded PROPERTIES LABELS codegen)
+
+# fuzzylite's examples (the conformance suite's, from Debian's fuzzylite package; the
+# interop fixture unpacks it when /usr/share/doc lacks them), imported with --exact: 11 of
+# the 18 outside original/ generate and must match bit for bit, the others must be refused
+# with a located message (chained outputs, quadrature, lock-previous).
+add_test(NAME codegen.fuzzylite_examples
+         COMMAND "${Python3_EXECUTABLE}" "${script}" ${common} --work "${work}/fuzzylite"
+                 --count 300 --min-generated 11
+                 --fll-dir /usr/share/doc/fuzzylite/examples
+                 --fll-dir "${PROJECT_BINARY_DIR}/tests/interop/fuzzylite-package/usr/share/doc/fuzzylite/examples")
+set_tests_properties(codegen.fuzzylite_examples PROPERTIES LABELS codegen
+                     FIXTURES_REQUIRED fuzzylite_examples)

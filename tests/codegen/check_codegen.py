@@ -451,6 +451,11 @@ def main():
                         help="another C compiler that must compile the source warning-free")
     parser.add_argument("--refuse", help="a rulebase that codegen must refuse")
     parser.add_argument("--example", help="the folder of the embedded example")
+    parser.add_argument("--fll-dir", action="append", default=[],
+                        help="fuzzylite's examples (the first folder that exists): each *.fll "
+                             "outside original/ imported with --exact, generated or refused")
+    parser.add_argument("--min-generated", type=int, default=1,
+                        help="with --fll-dir: how many of them must generate")
     parser.add_argument("--expect", help="with --refuse: a regular expression of the message")
     args = parser.parse_args()
     if args.example:
@@ -484,6 +489,38 @@ def main():
     rng = random.Random(args.seed)
     os.makedirs(args.work, exist_ok=True)
     jobs = [(p, os.path.splitext(os.path.basename(p))[0]) for p in args.rulebase]
+    refused = []
+    for folder in args.fll_dir:
+        if not os.path.isdir(folder):
+            continue
+        imported = os.path.join(args.work, "fll")
+        os.makedirs(imported, exist_ok=True)
+        for root, dirs, files in os.walk(folder):
+            dirs[:] = sorted(d for d in dirs if d != "original")
+            for f in sorted(files):
+                if not f.endswith(".fll"):
+                    continue
+                source = os.path.join(root, f)
+                label = re.sub(r"[^A-Za-z0-9]", "_", os.path.relpath(source, folder)[:-4])
+                path = os.path.join(imported, label + ".json")
+                run([args.fuzzy, "convert", source, path, "--exact"])
+                p = subprocess.run([args.fuzzy, "codegen", path, "--out",
+                                    os.path.join(imported, "probe")],
+                                   capture_output=True, text=True)
+                if p.returncode == 1 and ": codegen: " in p.stderr:
+                    refused.append("%s: %s" % (label, p.stderr.strip().split(": ", 2)[-1]))
+                elif p.returncode != 0:
+                    print("FAIL %s: codegen exit %d: %s" % (label, p.returncode, p.stderr))
+                    return 1
+                else:
+                    jobs.append((path, label))
+        for line in refused:
+            print("refused (located): " + line)
+        if len(jobs) < args.min_generated:
+            print("FAIL only %d of fuzzylite's examples generate, expected at least %d"
+                  % (len(jobs), args.min_generated))
+            return 1
+        break
     for k in range(args.random):
         spec = random_rulebase(rng, k)
         path = os.path.join(args.work, "random_%d.json" % k)
