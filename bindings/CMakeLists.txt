@@ -21,7 +21,7 @@ pybind11_add_module(fuzzynav_python MODULE NO_EXTRAS
   bind_uav.cpp
 )
 fuzzynav_target_options(fuzzynav_python)
-target_link_libraries(fuzzynav_python PRIVATE fuzzynav::fuzzy fuzzynav::uav)
+target_link_libraries(fuzzynav_python PRIVATE fuzzynav::fuzzy fuzzynav::uav fuzzynav_support)
 target_compile_definitions(fuzzynav_python PRIVATE FUZZYNAV_VERSION="${PROJECT_VERSION}")
 set_target_properties(fuzzynav_python PROPERTIES
   OUTPUT_NAME _core

@@ -22,13 +22,17 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/interop.hpp>
 #include <fuzzy/json.hpp>
+#include <fuzzy/names.hpp>
 #include <fuzzy/term.hpp>
+#include <fuzzy/variable.hpp>
+#include <support/text.hpp>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
+using fuzzynav::support::join;
 
 namespace fuzzynav::python {
 namespace {
@@ -36,32 +40,13 @@ namespace {
 /// The format called `name`, or nothing for None; fuzzy::Error listing the formats otherwise.
 std::optional<fuzzy::Format> format_of(const std::optional<std::string>& name) {
   if (!name) return std::nullopt;
-  if (const std::optional<fuzzy::Format> f = fuzzy::format_from_string(*name)) return f;
-  throw fuzzy::Error("unknown format '" + *name + "' (formats: json, fll, fis, fcl)");
+  return fuzzy::parse_name<fuzzy::Format>(*name);
 }
 
 /// The one place where Python reads a rulebase file: every format the C++ side reads.
 fuzzy::EngineSpec load_spec(const std::filesystem::path& path,
                             const std::optional<std::string>& format, bool exact) {
   return fuzzy::load(path, format_of(format), fuzzy::ImportOptions{exact});
-}
-
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-std::vector<std::string> input_names(const fuzzy::Engine& e) {
-  std::vector<std::string> out;
-  for (const fuzzy::InputVariable& v : e.spec().inputs) out.push_back(v.name);
-  return out;
-}
-
-std::vector<std::string> output_names(const fuzzy::Engine& e) {
-  std::vector<std::string> out;
-  for (const fuzzy::OutputVariable& v : e.spec().outputs) out.push_back(v.name);
-  return out;
 }
 
 /// NamedInputs::claim, with the method's name in front of the error.
@@ -128,13 +113,13 @@ std::vector<double> sample_of(const fuzzy::Engine& e, const py::object& inputs,
       }
       if (py::isinstance<py::str>(inputs) || !py::isinstance<py::sequence>(inputs)) {
         throw fuzzy::Error(std::string(where) + ": expected a dict, a Series or a sequence of " +
-                           std::to_string(k) + " numbers (" + join_names(input_names(e)) +
-                           "), got " + describe(inputs));
+                           std::to_string(k) + " numbers (" + join(e.input_names()) + "), got " +
+                           describe(inputs));
       }
       const auto seq = py::reinterpret_borrow<py::sequence>(inputs);
       if (seq.size() != k) {
         throw fuzzy::Error(std::string(where) + ": expected " + std::to_string(k) + " inputs (" +
-                           join_names(input_names(e)) + "), got " + std::to_string(seq.size()));
+                           join(e.input_names()) + "), got " + std::to_string(seq.size()));
       }
       for (std::size_t i = 0; i < k; ++i) {
         values[i] = number(seq[i], where, e.spec().inputs[i].name);
@@ -243,8 +228,8 @@ py::object evaluate_batch(const fuzzy::Engine& e, const py::object& inputs, unsi
       shape += (i ? ", " : "") + std::to_string(in.shape(i));
     }
     throw fuzzy::Error("evaluate_batch: expected an array of shape (n, " + std::to_string(k) +
-                       ") with the inputs " + join_names(input_names(e)) + " as columns, got (" +
-                       shape + ")");
+                       ") with the inputs " + join(e.input_names()) + " as columns, got (" + shape +
+                       ")");
   }
   return run_batch(e, Eigen::Map<const Eigen::MatrixXd>(in.data(), in.shape(0), k), threads);
 }
@@ -286,19 +271,18 @@ py::object membership(const fuzzy::Engine& e, const std::string& variable, const
                       const py::object& x) {
   const fuzzy::EngineSpec& spec = e.spec();
   if (const std::optional<std::size_t> i = e.input_index(variable)) {
-    const std::vector<fuzzy::Term>& terms = spec.inputs[*i].terms;
-    const fuzzy::Term& found = find_term(terms, variable, term);
-    const auto t = static_cast<std::size_t>(&found - terms.data());
+    const std::size_t t = fuzzy::term_index(spec.inputs[*i], term);
     return map_array(x, [&e, i, t](double v) { return e.input_membership(*i, t, v); });
   }
   if (const std::optional<std::size_t> o = e.output_index(variable)) {
-    const fuzzy::Term& found = find_term(spec.outputs[*o].terms, variable, term);
+    const fuzzy::Term& found = spec.outputs[*o].terms[fuzzy::term_index(spec.outputs[*o], term)];
     return map_array(x, [&found](double v) { return fuzzy::membership(found, v); });
   }
-  std::vector<std::string> all = input_names(e);
-  for (const std::string& n : output_names(e)) all.push_back(n);
+  std::vector<std::string> variables = e.input_names();
+  const std::vector<std::string> outputs = e.output_names();
+  variables.insert(variables.end(), outputs.begin(), outputs.end());
   throw fuzzy::Error("membership: unknown variable '" + variable +
-                     "' (variables: " + join_names(all) + ")");
+                     "' (variables: " + join(variables) + ")");
 }
 
 }  // namespace
@@ -416,8 +400,10 @@ Engine
           "The output variables (list of OutputVariable, in evaluation order).")
       .def_property_readonly("rule_blocks",
                              [](const fuzzy::Engine& e) { return e.spec().rule_blocks; })
-      .def_property_readonly("input_names", &input_names, "Input names in column order.")
-      .def_property_readonly("output_names", &output_names, "Output names in column order.");
+      .def_property_readonly("input_names", &fuzzy::Engine::input_names,
+                             "Input names in column order.")
+      .def_property_readonly("output_names", &fuzzy::Engine::output_names,
+                             "Output names in column order.");
   {
     // The entry points taking inputs by name: `*args` (parsed here) rather than named
     // positional-only parameters, which pybind11 2.10 refuses to see repeated in **kwargs
@@ -554,7 +540,7 @@ float or numpy.ndarray
           "An Engine is immutable: copies are the engine itself.")
       .def("__repr__", [](const fuzzy::Engine& e) {
         return "<fuzzynav.Engine '" + e.spec().name + "' (" + e.type() +
-               "): " + join_names(input_names(e)) + " -> " + join_names(output_names(e)) + ">";
+               "): " + join(e.input_names()) + " -> " + join(e.output_names()) + ">";
       });
 
   reduce_by_state(engine);

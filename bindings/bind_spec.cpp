@@ -19,80 +19,40 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/hedge.hpp>
 #include <fuzzy/json.hpp>
+#include <fuzzy/names.hpp>
 #include <fuzzy/norm.hpp>
 #include <fuzzy/rule.hpp>
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
+#include <support/text.hpp>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
+using fuzzynav::support::join;
 
 namespace fuzzynav::python {
 namespace {
 
-template <typename T>
-std::vector<std::string> names_of(std::span<const T> all) {
-  std::vector<std::string> out;
-  for (const T v : all) out.emplace_back(fuzzy::to_string(v));
-  return out;
-}
-
-std::vector<std::string> activation_names() {
-  using K = fuzzy::Activation::Kind;
-  std::vector<std::string> out;
-  for (const K k :
-       {K::general, K::first, K::last, K::highest, K::lowest, K::proportional, K::threshold}) {
-    out.emplace_back(fuzzy::to_string(k));
-  }
-  return out;
-}
-
-/// `what 'name'` unknown: the message lists the valid names.
-template <typename T, typename From>
-T parse_name(std::string_view what, const std::string& name, From from_string,
-             const std::vector<std::string>& valid) {
-  if (const std::optional<T> v = from_string(name)) return *v;
-  std::string list;
-  for (const std::string& s : valid) list += (list.empty() ? "" : ", ") + s;
-  throw fuzzy::Error("unknown " + std::string(what) + " '" + name + "' (" + std::string(what) +
-                     "s: " + list + ")");
-}
-
-fuzzy::Shape to_shape(const std::string& s) {
-  return parse_name<fuzzy::Shape>("shape", s, fuzzy::shape_from_string,
-                                  names_of(fuzzy::all_shapes()));
-}
-fuzzy::TNorm to_tnorm(const std::string& s) {
-  return parse_name<fuzzy::TNorm>("t-norm", s, fuzzy::tnorm_from_string,
-                                  names_of(fuzzy::all_tnorms()));
-}
-fuzzy::SNorm to_snorm(const std::string& s) {
-  return parse_name<fuzzy::SNorm>("s-norm", s, fuzzy::snorm_from_string,
-                                  names_of(fuzzy::all_snorms()));
-}
+fuzzy::Shape to_shape(const std::string& s) { return fuzzy::parse_name<fuzzy::Shape>(s); }
+fuzzy::TNorm to_tnorm(const std::string& s) { return fuzzy::parse_name<fuzzy::TNorm>(s); }
+fuzzy::SNorm to_snorm(const std::string& s) { return fuzzy::parse_name<fuzzy::SNorm>(s); }
 fuzzy::Defuzzifier to_defuzzifier(const std::string& s) {
-  return parse_name<fuzzy::Defuzzifier>("defuzzifier", s, fuzzy::defuzzifier_from_string,
-                                        names_of(fuzzy::all_defuzzifiers()));
+  return fuzzy::parse_name<fuzzy::Defuzzifier>(s);
 }
 fuzzy::WeightedType to_weighted_type(const std::string& s) {
-  return parse_name<fuzzy::WeightedType>("weighted type", s, fuzzy::weighted_type_from_string,
-                                         {"automatic", "takagi-sugeno", "tsukamoto"});
+  return fuzzy::parse_name<fuzzy::WeightedType>(s);
 }
 fuzzy::Activation::Kind to_activation(const std::string& s) {
-  return parse_name<fuzzy::Activation::Kind>("activation", s, fuzzy::activation_from_string,
-                                             activation_names());
+  return fuzzy::parse_name<fuzzy::Activation::Kind>(s);
 }
 fuzzy::Activation::Comparison to_comparison(const std::string& s) {
-  return parse_name<fuzzy::Activation::Comparison>("comparison", s, fuzzy::comparison_from_string,
-                                                   {"<", "<=", "==", "!=", ">=", ">"});
+  return fuzzy::parse_name<fuzzy::Activation::Comparison>(s);
 }
-
 fuzzy::Compatibility to_compatibility(const std::string& s) {
-  return parse_name<fuzzy::Compatibility>("compatibility", s, fuzzy::compatibility_from_string,
-                                          {"exact", "fuzzylite"});
+  return fuzzy::parse_name<fuzzy::Compatibility>(s);
 }
 
 std::optional<fuzzy::SNorm> to_aggregation(const std::optional<std::string>& s) {
@@ -108,21 +68,15 @@ std::string repr_range(double lo, double hi) {
   return "[" + format_number(lo) + ", " + format_number(hi) + "]";
 }
 
-std::string term_names(const std::vector<fuzzy::Term>& terms) {
-  std::string out;
-  for (const fuzzy::Term& t : terms) out += (out.empty() ? "" : ", ") + t.name;
-  return out;
-}
-
 }  // namespace
 
 void bind_spec(py::module_& m) {
-  m.attr("SHAPES") = py::tuple(py::cast(names_of(fuzzy::all_shapes())));
-  m.attr("TNORMS") = py::tuple(py::cast(names_of(fuzzy::all_tnorms())));
-  m.attr("SNORMS") = py::tuple(py::cast(names_of(fuzzy::all_snorms())));
-  m.attr("HEDGES") = py::tuple(py::cast(names_of(fuzzy::all_hedges())));
-  m.attr("DEFUZZIFIERS") = py::tuple(py::cast(names_of(fuzzy::all_defuzzifiers())));
-  m.attr("ACTIVATIONS") = py::tuple(py::cast(activation_names()));
+  m.attr("SHAPES") = py::tuple(py::cast(fuzzy::names_of<fuzzy::Shape>()));
+  m.attr("TNORMS") = py::tuple(py::cast(fuzzy::names_of<fuzzy::TNorm>()));
+  m.attr("SNORMS") = py::tuple(py::cast(fuzzy::names_of<fuzzy::SNorm>()));
+  m.attr("HEDGES") = py::tuple(py::cast(fuzzy::names_of<fuzzy::Hedge>()));
+  m.attr("DEFUZZIFIERS") = py::tuple(py::cast(fuzzy::names_of<fuzzy::Defuzzifier>()));
+  m.attr("ACTIVATIONS") = py::tuple(py::cast(fuzzy::names_of<fuzzy::Activation::Kind>()));
 
   // ------------------------------------------------------------------------------ Term
   value_class<fuzzy::Term>(m, "Term", R"doc(
@@ -241,13 +195,13 @@ Notes
       .def(
           "term",
           [](const fuzzy::InputVariable& v, const std::string& name) {
-            return find_term(v.terms, v.name, name);
+            return v.terms[fuzzy::term_index(v, name)];
           },
           "name"_a, "The term called `name`; FuzzyError when there is none.")
       .def(py::self == py::self)
       .def("__repr__", [](const fuzzy::InputVariable& v) {
         return "InputVariable('" + v.name + "', " + repr_range(v.min, v.max) +
-               ", terms: " + term_names(v.terms) + ")";
+               ", terms: " + join(fuzzy::term_names(v)) + ")";
       });
 
   // -------------------------------------------------------------------- OutputVariable
@@ -339,14 +293,14 @@ lock_previous : bool, optional
       .def(
           "term",
           [](const fuzzy::OutputVariable& v, const std::string& name) {
-            return find_term(v.terms, v.name, name);
+            return v.terms[fuzzy::term_index(v, name)];
           },
           "name"_a, "The term called `name`; FuzzyError when there is none.")
       .def(py::self == py::self)
       .def("__repr__", [](const fuzzy::OutputVariable& v) {
         return "OutputVariable('" + v.name + "', " + repr_range(v.min, v.max) + ", " +
-               std::string(fuzzy::to_string(v.defuzzifier)) + ", terms: " + term_names(v.terms) +
-               ")";
+               std::string(fuzzy::to_string(v.defuzzifier)) +
+               ", terms: " + join(fuzzy::term_names(v)) + ")";
       });
 
   // ------------------------------------------------------------------------ Activation

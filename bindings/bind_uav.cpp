@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -113,24 +114,27 @@ py::list obstacles_list(const Run& run) {
   return out;
 }
 
-uav::AvoiderParams::Aim aim_of(const std::string& name) {
-  if (name == "nearest") return uav::AvoiderParams::Aim::nearest;
-  if (name == "silhouette") return uav::AvoiderParams::Aim::silhouette;
-  throw uav::Error("avoider: unknown aim '" + name + "' (aims: nearest, silhouette)");
+/// The keyword arguments of Avoider() and Avoider.load() after their first argument, in
+/// uav::AvoiderParams's order, with its defaults: written once for both.
+auto param_keywords() {
+  const uav::AvoiderParams d{};
+  return std::make_tuple(
+      "engage_distance"_a = d.engage_distance, "release_distance"_a = d.release_distance,
+      "release_time"_a = d.release_time, "hold_distance"_a = d.hold_distance,
+      "head_on_band"_a = d.head_on_band, "weight_floor"_a = d.weight_floor,
+      "escape_speed"_a = d.escape_speed, "aim"_a = std::string(uav::to_string(d.aim)),
+      "gap_clearance"_a = d.gap_clearance, "side_hysteresis"_a = d.side_hysteresis,
+      "turn_gain"_a = d.turn_gain, "rejoin_look_ahead"_a = d.rejoin_look_ahead,
+      "rejoin_turn_rate"_a = d.rejoin_turn_rate);
 }
 
-const char* aim_name(uav::AvoiderParams::Aim aim) {
-  return aim == uav::AvoiderParams::Aim::nearest ? "nearest" : "silhouette";
-}
-
-/// The keyword arguments of Avoider() and Avoider.load(), in uav::AvoiderParams's order.
-struct ParamArgs {
-  double engage_distance, release_distance, release_time, hold_distance, head_on_band, weight_floor,
-      escape_speed;
-  std::string aim;
-  double gap_clearance, side_hysteresis, turn_gain, rejoin_look_ahead, rejoin_turn_rate;
-
-  [[nodiscard]] uav::AvoiderParams params() const {
+/// A function of (first, the keywords of param_keywords()) that calls make(first, params).
+template <typename First, typename Make>
+auto with_params(Make make) {
+  return [make](First first, double engage_distance, double release_distance, double release_time,
+                double hold_distance, double head_on_band, double weight_floor, double escape_speed,
+                const std::string& aim, double gap_clearance, double side_hysteresis,
+                double turn_gain, double rejoin_look_ahead, double rejoin_turn_rate) {
     uav::AvoiderParams p;
     p.engage_distance = engage_distance;
     p.release_distance = release_distance;
@@ -139,22 +143,22 @@ struct ParamArgs {
     p.head_on_band = head_on_band;
     p.weight_floor = weight_floor;
     p.escape_speed = escape_speed;
-    p.aim = aim_of(aim);
+    p.aim = uav::parse_aim(aim);
     p.gap_clearance = gap_clearance;
     p.side_hysteresis = side_hysteresis;
     p.turn_gain = turn_gain;
     p.rejoin_look_ahead = rejoin_look_ahead;
     p.rejoin_turn_rate = rejoin_turn_rate;
-    return p;
-  }
-};
+    return make(std::move(first), p);
+  };
+}
 
 py::dict params_dict(const uav::AvoiderParams& p) {
   return py::dict("engage_distance"_a = p.engage_distance,
                   "release_distance"_a = p.release_distance, "release_time"_a = p.release_time,
                   "hold_distance"_a = p.hold_distance, "head_on_band"_a = p.head_on_band,
                   "weight_floor"_a = p.weight_floor, "escape_speed"_a = p.escape_speed,
-                  "aim"_a = aim_name(p.aim), "gap_clearance"_a = p.gap_clearance,
+                  "aim"_a = std::string(uav::to_string(p.aim)), "gap_clearance"_a = p.gap_clearance,
                   "side_hysteresis"_a = p.side_hysteresis, "turn_gain"_a = p.turn_gain,
                   "rejoin_look_ahead"_a = p.rejoin_look_ahead,
                   "rejoin_turn_rate"_a = p.rejoin_turn_rate);
@@ -302,13 +306,7 @@ uav::ScenarioSpec scenario_from_text(const std::string& text, const std::filesys
 }  // namespace
 
 void bind_uav(py::module_& m) {
-  py::list modes;
-  for (const uav::Mode mode : {uav::Mode::track, uav::Mode::avoid, uav::Mode::rejoin}) {
-    modes.append(uav::to_string(mode));
-  }
-  m.attr("MODES") = py::tuple(modes);
-
-  const uav::AvoiderParams defaults{};
+  m.attr("MODES") = py::tuple(py::cast(uav::mode_names()));
 
   // The classes first, so that the signatures in every docstring below name them
   // (fuzzynav.uav.Scenario, not uav::ScenarioSpec).
@@ -363,51 +361,25 @@ Examples
 >>> speed, turn = avoider.command(60.0, 0.3)
 )doc";
   avoider_class.doc() = avoider_doc.c_str();
+  std::apply(
+      [&avoider_class](const auto&... keywords) {
+        avoider_class
+            .def(py::init(with_params<std::shared_ptr<fuzzy::Engine>>(
+                     [](std::shared_ptr<fuzzy::Engine> engine, const uav::AvoiderParams& p) {
+                       return uav::Avoider(std::move(engine), p);
+                     })),
+                 "engine"_a, py::kw_only(), keywords...)
+            .def_static("load",
+                        with_params<std::filesystem::path>(
+                            [](const std::filesystem::path& rulebase, const uav::AvoiderParams& p) {
+                              return uav::Avoider::load(rulebase, p);
+                            }),
+                        "rulebase"_a, py::kw_only(), keywords...,
+                        "Loads the avoider's rulebase (JSON) at `rulebase`; the keywords as for "
+                        "Avoider().");
+      },
+      param_keywords());
   avoider_class
-      .def(py::init([](const std::shared_ptr<fuzzy::Engine>& engine, double engage_distance,
-                       double release_distance, double release_time, double hold_distance,
-                       double head_on_band, double weight_floor, double escape_speed,
-                       const std::string& aim, double gap_clearance, double side_hysteresis,
-                       double turn_gain, double rejoin_look_ahead, double rejoin_turn_rate) {
-             const ParamArgs args{
-                 engage_distance, release_distance, release_time, hold_distance,
-                 head_on_band,    weight_floor,     escape_speed, aim,
-                 gap_clearance,   side_hysteresis,  turn_gain,    rejoin_look_ahead,
-                 rejoin_turn_rate};
-             return uav::Avoider(engine, args.params());
-           }),
-           "engine"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
-           "release_distance"_a = defaults.release_distance,
-           "release_time"_a = defaults.release_time, "hold_distance"_a = defaults.hold_distance,
-           "head_on_band"_a = defaults.head_on_band, "weight_floor"_a = defaults.weight_floor,
-           "escape_speed"_a = defaults.escape_speed, "aim"_a = aim_name(defaults.aim),
-           "gap_clearance"_a = defaults.gap_clearance,
-           "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain,
-           "rejoin_look_ahead"_a = defaults.rejoin_look_ahead,
-           "rejoin_turn_rate"_a = defaults.rejoin_turn_rate)
-      .def_static(
-          "load",
-          [](const std::filesystem::path& rulebase, double engage_distance, double release_distance,
-             double release_time, double hold_distance, double head_on_band, double weight_floor,
-             double escape_speed, const std::string& aim, double gap_clearance,
-             double side_hysteresis, double turn_gain, double rejoin_look_ahead,
-             double rejoin_turn_rate) {
-            const ParamArgs args{engage_distance, release_distance, release_time, hold_distance,
-                                 head_on_band,    weight_floor,     escape_speed, aim,
-                                 gap_clearance,   side_hysteresis,  turn_gain,    rejoin_look_ahead,
-                                 rejoin_turn_rate};
-            return uav::Avoider::load(rulebase, args.params());
-          },
-          "rulebase"_a, py::kw_only(), "engage_distance"_a = defaults.engage_distance,
-          "release_distance"_a = defaults.release_distance,
-          "release_time"_a = defaults.release_time, "hold_distance"_a = defaults.hold_distance,
-          "head_on_band"_a = defaults.head_on_band, "weight_floor"_a = defaults.weight_floor,
-          "escape_speed"_a = defaults.escape_speed, "aim"_a = aim_name(defaults.aim),
-          "gap_clearance"_a = defaults.gap_clearance,
-          "side_hysteresis"_a = defaults.side_hysteresis, "turn_gain"_a = defaults.turn_gain,
-          "rejoin_look_ahead"_a = defaults.rejoin_look_ahead,
-          "rejoin_turn_rate"_a = defaults.rejoin_turn_rate,
-          "Loads the avoider's rulebase (JSON) at `rulebase`; the keywords as for Avoider().")
       .def(
           "command",
           [](const uav::Avoider& a, const py::object& d, const py::object& alpha) {
@@ -627,7 +599,7 @@ Picklable (every logged number, exactly) and copyable.
           kind.append(uav::to_string(r.kind));
           model.append(uav::to_string(r.model));
           avoider.append(r.avoider);
-          name.append(report.layouts[i % report.layouts.size()].name);
+          name.append(report.layout_of(i).name);
           index.mutable_data()[i] = static_cast<std::int64_t>(r.index);
           target.mutable_data()[i] = r.in_target_class;
           collision.mutable_data()[i] = mm.collision;

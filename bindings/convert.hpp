@@ -2,6 +2,7 @@
 
 /// Conversions shared by the bind_*.cpp files (Python objects <-> C++ values). No computation.
 
+#include <array>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +19,7 @@
 #include <fuzzy/error.hpp>
 #include <fuzzy/json.hpp>
 #include <fuzzy/term.hpp>
+#include <support/file.hpp>
 
 namespace fuzzynav::python {
 
@@ -48,17 +50,6 @@ pybind11::object map_array(const pybind11::object& x, F&& f) {
   return out;
 }
 
-/// The term called `name` among `terms` of `variable`; fuzzy::Error listing the terms otherwise.
-inline const fuzzy::Term& find_term(const std::vector<fuzzy::Term>& terms,
-                                    const std::string& variable, const std::string& name) {
-  std::string list;
-  for (const fuzzy::Term& t : terms) {
-    if (t.name == name) return t;
-    list += (list.empty() ? "" : ", ") + t.name;
-  }
-  throw fuzzy::Error("unknown term '" + name + "' of '" + variable + "' (terms: " + list + ")");
-}
-
 /// JSON text from a str, or from a dict/list through the json module.
 inline std::string json_text(const pybind11::object& source) {
   namespace py = pybind11;
@@ -85,18 +76,13 @@ pybind11::class_<T> value_class(pybind11::handle scope, const char* name, const 
   return cls;
 }
 
+/// The extensions of the rulebase formats, for support::looks_like_file_path.
+inline constexpr std::array<std::string_view, 4> k_rulebase_extensions = {".json", ".fll", ".fis",
+                                                                          ".fcl"};
+
 /// Whether `text`, given where JSON text was expected, reads as a file path instead.
 inline bool looks_like_path(const std::string& text) {
-  if (text.empty() || text.size() > 4096 || text.find('\n') != std::string::npos) return false;
-  const char c = text.find_first_not_of(" \t\r") == std::string::npos
-                     ? ' '
-                     : text[text.find_first_not_of(" \t\r")];
-  if (c == '{' || c == '[' || c == '"') return false;
-  for (const char* ext : {".json", ".fll", ".fis", ".fcl"}) {
-    if (text.ends_with(ext)) return true;
-  }
-  std::error_code ec;
-  return text.find('/') != std::string::npos || std::filesystem::exists(text, ec);
+  return support::looks_like_file_path(text, k_rulebase_extensions);
 }
 
 /// fuzzy::from_json on a str or dict; a str that is a file path gets a hint toward `load`.

@@ -17,6 +17,7 @@ add_library(fuzzynav_fuzzy
   src/json_read.cpp
   src/json_write.cpp
   src/named_inputs.cpp
+  src/names.cpp
   src/norm.cpp
   src/rule.cpp
   src/rule_parser.cpp

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "engine_impl.hpp"
 
@@ -33,6 +34,20 @@ const EngineSpec& Engine::spec() const noexcept { return impl_->spec; }
 std::size_t Engine::input_count() const noexcept { return impl_->inputs.size(); }
 std::size_t Engine::output_count() const noexcept { return impl_->outputs.size(); }
 const std::string& Engine::type() const noexcept { return impl_->type; }
+
+std::vector<std::string> Engine::input_names() const {
+  std::vector<std::string> names;
+  names.reserve(impl_->spec.inputs.size());
+  for (const InputVariable& v : impl_->spec.inputs) names.push_back(v.name);
+  return names;
+}
+
+std::vector<std::string> Engine::output_names() const {
+  std::vector<std::string> names;
+  names.reserve(impl_->spec.outputs.size());
+  for (const OutputVariable& v : impl_->spec.outputs) names.push_back(v.name);
+  return names;
+}
 
 std::optional<std::size_t> Engine::input_index(std::string_view name) const noexcept {
   const auto& v = impl_->spec.inputs;

@@ -640,6 +640,12 @@ std::set<std::string> block_targets(const RuleBlock& block) {
 
 void validate(const EngineSpec& spec) { (void)Validator(spec).run(); }
 
+std::span<const Compatibility> all_compatibilities() noexcept {
+  static constexpr std::array<Compatibility, 2> k_all = {Compatibility::exact,
+                                                         Compatibility::fuzzylite};
+  return k_all;
+}
+
 std::string_view to_string(Compatibility c) noexcept {
   return c == Compatibility::fuzzylite ? "fuzzylite" : "exact";
 }

@@ -210,6 +210,12 @@ constexpr std::array<std::pair<Format, std::string_view>, 4> k_formats = {{
 }};
 }  // namespace
 
+std::span<const Format> all_formats() noexcept {
+  static constexpr std::array<Format, 4> k_all = {Format::json, Format::fll, Format::fis,
+                                                  Format::fcl};
+  return k_all;
+}
+
 std::string_view to_string(Format format) noexcept {
   for (const auto& [f, name] : k_formats) {
     if (f == format) return name;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <support/json_location.hpp>
+#include <support/text.hpp>
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/hedge.hpp>
@@ -55,20 +56,10 @@ constexpr std::array<std::string_view, 2> k_activation_highest_keys = {"method",
 constexpr std::array<std::string_view, 3> k_activation_threshold_keys = {"method", "comparison",
                                                                          "threshold"};
 
-constexpr std::array<WeightedType, 3> k_weighted_types = {
-    WeightedType::automatic, WeightedType::takagi_sugeno, WeightedType::tsukamoto};
-constexpr std::array<Activation::Kind, 7> k_activation_kinds = {
-    Activation::Kind::general,  Activation::Kind::first,  Activation::Kind::last,
-    Activation::Kind::highest,  Activation::Kind::lowest, Activation::Kind::proportional,
-    Activation::Kind::threshold};
-constexpr std::array<Activation::Comparison, 6> k_comparisons = {
-    Activation::Comparison::less,          Activation::Comparison::less_equal,
-    Activation::Comparison::equal,         Activation::Comparison::not_equal,
-    Activation::Comparison::greater_equal, Activation::Comparison::greater};
-
 // ---------------------------------------------------------------------------
 // Messages
 
+using fuzzynav::support::join;
 using fuzzynav::support::json_pointer::child;
 
 [[noreturn]] void fail(const std::string& pointer, const std::string& what) {
@@ -102,15 +93,6 @@ std::string_view type_phrase(const Json& value) {
 std::string describe(const Json& value) {
   if (value.is_null()) return "null";
   return preview(value) + " (" + std::string(type_phrase(value)) + ")";
-}
-
-std::string join(Keys names) {
-  std::string out;
-  for (const std::string_view name : names) {
-    if (!out.empty()) out += ", ";
-    out += name;
-  }
-  return out;
 }
 
 /// "; did you mean 'x'?" when one candidate is within a typo's distance of `wrong`.
@@ -311,7 +293,7 @@ OutputVariable read_output(const Json& value, const std::string& pointer) {
   }
   if (const Json* w = o.find("weighted_type")) {
     output.weighted_type = read_name<WeightedType>(*w, o.at("weighted_type"), "weighted type",
-                                                   k_weighted_types, weighted_type_from_string);
+                                                   all_weighted_types(), weighted_type_from_string);
   }
   if (const Json* d = o.find("default"); d != nullptr && !d->is_null()) {
     if (!d->is_number()) fail(o.at("default"), "expected a number or null, got " + describe(*d));
@@ -327,7 +309,7 @@ OutputVariable read_output(const Json& value, const std::string& pointer) {
 Activation read_activation(const Json& value, const std::string& pointer) {
   Activation activation;
   const auto read_kind = [](const Json& name, const std::string& at) {
-    return read_name<Activation::Kind>(name, at, "activation method", k_activation_kinds,
+    return read_name<Activation::Kind>(name, at, "activation method", all_activations(),
                                        activation_from_string);
   };
   if (value.is_string()) {
@@ -367,7 +349,7 @@ Activation read_activation(const Json& value, const std::string& pointer) {
     activation.threshold = read_number(*t, o.at("threshold"));
   if (const Json* c = o.find("comparison")) {
     activation.comparison = read_name<Activation::Comparison>(
-        *c, o.at("comparison"), "comparison", k_comparisons, comparison_from_string);
+        *c, o.at("comparison"), "comparison", all_comparisons(), comparison_from_string);
   }
   return activation;
 }

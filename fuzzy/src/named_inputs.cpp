@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include <support/text.hpp>
+
 #include <fuzzy/engine.hpp>
 #include <fuzzy/error.hpp>
 
@@ -18,11 +20,8 @@ NamedInputs::NamedInputs(const Engine& engine)
 std::size_t NamedInputs::claim(std::string_view name) {
   const std::optional<std::size_t> index = engine_->input_index(name);
   if (!index || *index >= given_.size()) {
-    std::string names;
-    for (const InputVariable& v : engine_->spec().inputs) {
-      names += (names.empty() ? "" : ", ") + v.name;
-    }
-    throw Error("unknown input '" + std::string(name) + "' (inputs: " + names + ")");
+    throw Error("unknown input '" + std::string(name) +
+                "' (inputs: " + fuzzynav::support::join(engine_->input_names()) + ")");
   }
   if (given_[*index]) throw Error("input '" + std::string(name) + "' given more than once");
   given_[*index] = true;

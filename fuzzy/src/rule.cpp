@@ -55,7 +55,18 @@ std::optional<E> value_of(const std::array<std::pair<E, std::string_view>, N>& t
   return std::nullopt;
 }
 
+constexpr std::array<Activation::Kind, 7> k_all_activations = {
+    Activation::Kind::general,  Activation::Kind::first,  Activation::Kind::last,
+    Activation::Kind::highest,  Activation::Kind::lowest, Activation::Kind::proportional,
+    Activation::Kind::threshold};
+constexpr std::array<Comparison, 6> k_all_comparisons = {
+    Comparison::less,      Comparison::less_equal,    Comparison::equal,
+    Comparison::not_equal, Comparison::greater_equal, Comparison::greater};
+
 }  // namespace
+
+std::span<const Activation::Kind> all_activations() noexcept { return k_all_activations; }
+std::span<const Activation::Comparison> all_comparisons() noexcept { return k_all_comparisons; }
 
 std::string_view to_string(Activation::Kind kind) noexcept {
   return name_of(k_activation_names, kind);

@@ -2,7 +2,15 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
+
+#include <support/text.hpp>
+
+#include <fuzzy/error.hpp>
 
 namespace fuzzy {
 namespace {
@@ -75,6 +83,12 @@ bool is_integral(Defuzzifier d) noexcept {
   return false;
 }
 
+std::span<const WeightedType> all_weighted_types() noexcept {
+  static constexpr std::array<WeightedType, 3> k_all = {
+      WeightedType::automatic, WeightedType::takagi_sugeno, WeightedType::tsukamoto};
+  return k_all;
+}
+
 std::string_view to_string(WeightedType t) noexcept { return name_of(k_weighted_types, t); }
 
 std::optional<WeightedType> weighted_type_from_string(std::string_view name) noexcept {
@@ -88,6 +102,43 @@ bool operator==(const OutputVariable& a, const OutputVariable& b) {
          a.resolution == b.resolution && a.weighted_type == b.weighted_type &&
          same_number(a.default_value, b.default_value) && a.lock_previous == b.lock_previous &&
          a.terms == b.terms;
+}
+
+namespace {
+
+template <typename Variable>
+std::vector<std::string> names_of_terms(const Variable& variable) {
+  std::vector<std::string> names;
+  names.reserve(variable.terms.size());
+  for (const Term& t : variable.terms) names.push_back(t.name);
+  return names;
+}
+
+template <typename Variable>
+std::size_t index_of_term(const Variable& variable, std::string_view name) {
+  for (std::size_t t = 0; t < variable.terms.size(); ++t) {
+    if (variable.terms[t].name == name) return t;
+  }
+  throw Error("unknown term '" + std::string(name) + "' of '" + variable.name +
+              "' (terms: " + fuzzynav::support::join(names_of_terms(variable)) + ")");
+}
+
+}  // namespace
+
+std::vector<std::string> term_names(const InputVariable& variable) {
+  return names_of_terms(variable);
+}
+
+std::vector<std::string> term_names(const OutputVariable& variable) {
+  return names_of_terms(variable);
+}
+
+std::size_t term_index(const InputVariable& variable, std::string_view name) {
+  return index_of_term(variable, name);
+}
+
+std::size_t term_index(const OutputVariable& variable, std::string_view name) {
+  return index_of_term(variable, name);
 }
 
 }  // namespace fuzzy

@@ -190,6 +190,20 @@ std::string read_file(const fs::path& path, std::string_view kind) {
   return text;
 }
 
+bool looks_like_file_path(std::string_view text, std::span<const std::string_view> extensions) {
+  if (text.empty() || text.size() > 4096 || text.find('\n') != std::string_view::npos) {
+    return false;
+  }
+  const std::size_t first = text.find_first_not_of(" \t\r");
+  const char c = first == std::string_view::npos ? ' ' : text[first];
+  if (c == '{' || c == '[' || c == '"') return false;
+  for (const std::string_view ext : extensions) {
+    if (text.ends_with(ext)) return true;
+  }
+  std::error_code ec;
+  return text.find('/') != std::string_view::npos || fs::exists(fs::path(text), ec);
+}
+
 bool is_stdout(const fs::path& path) noexcept { return path.native() == "-"; }
 
 void write_file(const fs::path& path, std::string_view text) {

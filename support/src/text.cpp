@@ -1,6 +1,29 @@
 #include <support/text.hpp>
 
+#include <cstddef>
+
 namespace fuzzynav::support {
+namespace {
+
+template <typename Items>
+std::string join_items(const Items& items, std::string_view separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string join(std::span<const std::string> items, std::string_view separator) {
+  return join_items(items, separator);
+}
+
+std::string join(std::span<const std::string_view> items, std::string_view separator) {
+  return join_items(items, separator);
+}
 
 std::string_view strip_utf8_bom(std::string_view text) noexcept {
   if (text.starts_with(k_utf8_bom)) text.remove_prefix(k_utf8_bom.size());

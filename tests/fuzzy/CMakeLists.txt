@@ -9,6 +9,7 @@ fuzzynav_add_test(test_validate test_validate.cpp LIBS ${libs})
 fuzzynav_add_test(test_json test_json.cpp LIBS ${libs} nlohmann_json::nlohmann_json)
 fuzzynav_add_test(test_engine test_engine.cpp LIBS ${libs})
 fuzzynav_add_test(test_surface test_surface.cpp LIBS ${libs})
+fuzzynav_add_test(test_names test_names.cpp LIBS ${libs})
 fuzzynav_add_test(test_defuzzify test_defuzzify.cpp LIBS ${libs})
 fuzzynav_add_test(test_tipper_golden test_tipper_golden.cpp LIBS ${libs})
 # Replaces the global operator new to count allocations: its own executable.

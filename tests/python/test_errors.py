@@ -73,8 +73,14 @@ def test_unknown_names_in_bindings(tipper):
         tipper.evaluate_batch({"service": [1.0], "food": [1.0, 2.0]})
     with pytest.raises(fz.FuzzyError, match=r"^unknown term 'soup' of 'service'"):
         tipper.membership("service", "soup", 1.0)
-    with pytest.raises(fz.FuzzyError, match=r"^membership: unknown variable 'x'"):
+    with pytest.raises(fz.FuzzyError, match=r"^membership: unknown variable 'x' \(variables: service, food, tip"):
         tipper.membership("x", "poor", 1.0)
+    spec = tipper.spec
+    with pytest.raises(fz.FuzzyError,
+                       match=r"^unknown compatibility 'strict' \(compatibilities: exact, fuzzylite\)$"):
+        spec.compatibility = "strict"
+    with pytest.raises(fz.FuzzyError, match=r"^unknown comparison '=<' \(comparisons: <, <=, ==, !=, >=, >\)$"):
+        fz.Activation("threshold", comparison="=<")
 
 
 def test_unknown_format(tipper):

@@ -198,6 +198,12 @@ def test_avoider_takes_every_avoider_param():
     assert avoider.command(60.0, 0.3).heading_change == engine.evaluate(d=60.0, alpha=0.3)["dtheta"]
     with pytest.raises(fz.FuzzyError, match=r"unknown aim 'edge' \(aims: nearest, silhouette\)"):
         fz.uav.Avoider(engine, aim="edge")
+    with pytest.raises(fz.FuzzyError, match=r"unknown aim 'edge' \(aims: nearest, silhouette\)"):
+        fz.uav.Avoider.load(RULES_DIR / "uav_avoidance.json", aim="edge")
+    # The constructor and load take the same keywords, in the same order, with the same defaults.
+    keywords = lambda doc: doc.split("*, ", 1)[1].split(")", 1)[0]
+    assert keywords(fz.uav.Avoider.__init__.__doc__) == keywords(fz.uav.Avoider.load.__doc__)
+    assert "aim: str = 'silhouette'" in keywords(fz.uav.Avoider.load.__doc__)
     with pytest.raises(fz.FuzzyError, match="turn_gain"):
         fz.uav.Avoider(engine, turn_gain=0.5)
     with pytest.raises(fz.FuzzyError, match="rejoin_turn_rate"):

@@ -1,11 +1,13 @@
 #include <support/file.hpp>
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fcntl.h>
@@ -230,6 +232,28 @@ TEST_F(SupportFile, StagedDirectoryUncommittedOrRolledBackChangesNothing) {
   }
   EXPECT_EQ(slurp(dir_ / "file"), "keep");
   EXPECT_EQ(entries(), (std::vector<std::string>{"file", "run"}));
+}
+
+TEST_F(SupportFile, LooksLikeAFilePath) {
+  const std::array<std::string_view, 2> ext = {".json", ".fll"};
+  EXPECT_TRUE(sp::looks_like_file_path("rules/tipper.json", ext));
+  EXPECT_TRUE(sp::looks_like_file_path("tipper.fll", ext));            // an extension
+  EXPECT_TRUE(sp::looks_like_file_path("some/dir/file", ext));         // a slash
+  EXPECT_FALSE(sp::looks_like_file_path("tipper.fis", ext));           // neither, and no such file
+  EXPECT_FALSE(sp::looks_like_file_path("{\"a\": \"b.json\"}", ext));  // JSON text
+  EXPECT_FALSE(sp::looks_like_file_path("  [1, \"x/y\"]", ext));
+  EXPECT_FALSE(sp::looks_like_file_path("\"a/b.json\"", ext));
+  EXPECT_FALSE(sp::looks_like_file_path("", ext));
+  EXPECT_FALSE(sp::looks_like_file_path("a.json\nb.json", ext));  // several lines
+  EXPECT_FALSE(sp::looks_like_file_path(std::string(4097, 'a') + ".json", ext));
+  EXPECT_TRUE(sp::looks_like_file_path(std::string(4091, 'a') + ".json", ext));
+  // An existing file without extension or slash, relative to the working directory.
+  const fs::path here = fs::current_path();
+  fs::current_path(dir_);
+  { std::ofstream(dir_ / "plainname") << "x"; }
+  EXPECT_TRUE(sp::looks_like_file_path("plainname", ext));
+  EXPECT_FALSE(sp::looks_like_file_path("othername", ext));
+  fs::current_path(here);
 }
 
 }  // namespace

@@ -1,9 +1,14 @@
 #include <support/text.hpp>
 
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace {
 
+using fuzzynav::support::join;
 using fuzzynav::support::strip_utf8_bom;
 using fuzzynav::support::xml_escape;
 
@@ -23,6 +28,17 @@ TEST(SupportText, XmlEscapeCoversTheFiveSpecialCharacters) {
   EXPECT_EQ(xml_escape("plain text, \xC3\xA9t\xC3\xA9"), "plain text, \xC3\xA9t\xC3\xA9");
   EXPECT_EQ(xml_escape(""), "");
   EXPECT_EQ(xml_escape("&amp;"), "&amp;amp;");  // never "already escaped"
+}
+
+TEST(SupportText, JoinPutsTheSeparatorBetweenItemsOnly) {
+  const std::vector<std::string> three = {"a", "bc", ""};
+  EXPECT_EQ(join(three), "a, bc, ");
+  EXPECT_EQ(join(three, "|"), "a|bc|");
+  EXPECT_EQ(join(std::vector<std::string>{"only"}), "only");
+  EXPECT_EQ(join(std::vector<std::string>{}), "");
+  const std::vector<std::string_view> views = {"x", "y"};
+  EXPECT_EQ(join(views, " or "), "x or y");
+  EXPECT_EQ(join(std::vector<std::string_view>{}, "-"), "");
 }
 
 }  // namespace

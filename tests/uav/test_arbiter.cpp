@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <uav/avoidance.hpp>
@@ -334,6 +335,7 @@ TEST(ArbiterMode, Names) {
   EXPECT_STREQ(uav::to_string(Mode::track), "track");
   EXPECT_STREQ(uav::to_string(Mode::avoid), "avoid");
   EXPECT_STREQ(uav::to_string(Mode::rejoin), "rejoin");
+  EXPECT_EQ(uav::mode_names(), (std::vector<std::string>{"track", "avoid", "rejoin"}));
 }
 
 }  // namespace

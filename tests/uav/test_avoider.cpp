@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -173,6 +174,22 @@ TEST(Avoider, ParamsValidationNamesTheField) {
   p = {};
   p.release_time = std::nan("");
   EXPECT_EQ(message(p), "/avoider/release_time: must be finite and >= 0, got nan");
+}
+
+TEST(Avoider, AimNames) {
+  using Aim = uav::AvoiderParams::Aim;
+  EXPECT_EQ(uav::to_string(Aim::nearest), "nearest");
+  EXPECT_EQ(uav::to_string(Aim::silhouette), "silhouette");
+  EXPECT_EQ(uav::aim_from_string("nearest"), Aim::nearest);
+  EXPECT_EQ(uav::aim_from_string("silhouette"), Aim::silhouette);
+  EXPECT_EQ(uav::aim_from_string("Nearest"), std::nullopt);
+  EXPECT_EQ(uav::parse_aim("silhouette"), Aim::silhouette);
+  try {
+    (void)uav::parse_aim("edge", "/avoider/aim");
+    ADD_FAILURE() << "no error";
+  } catch (const uav::Error& e) {
+    EXPECT_STREQ(e.what(), "/avoider/aim: unknown aim 'edge' (aims: nearest, silhouette)");
+  }
 }
 
 TEST(Avoider, RulebaseWithoutTheVariablesIsRejected) {

@@ -294,6 +294,17 @@ TEST(Battery, RunIsIndependentOfTheThreadCountAndInOrder) {
   }
 }
 
+TEST(Battery, LayoutOfARunCyclesThroughTheLayoutsPerAvoider) {
+  // Two layouts flown by three avoiders: runs[a * 2 + i] is layout i.
+  uav::BatteryReport report;
+  report.layouts.resize(2);
+  report.layouts[0].name = "first";
+  report.layouts[1].name = "second";
+  report.runs.resize(6);
+  for (const std::size_t run : {0U, 2U, 4U}) EXPECT_EQ(report.layout_of(run).name, "first");
+  for (const std::size_t run : {1U, 3U, 5U}) EXPECT_EQ(report.layout_of(run).name, "second");
+}
+
 TEST(Battery, ProgressOncePerRunUpToTheTotal) {
   const auto specs = mixed_specs();
   const uav::Avoider policy = uav::Avoider::load(k_rules);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace uav {
 namespace {}  // namespace
@@ -17,6 +19,13 @@ const char* to_string(Mode mode) noexcept {
       return "rejoin";
   }
   return "track";
+}
+
+std::vector<std::string> mode_names() {
+  std::vector<std::string> names;
+  for (const Mode mode : {Mode::track, Mode::avoid, Mode::rejoin})
+    names.emplace_back(to_string(mode));
+  return names;
 }
 
 Mode Arbiter::update(double t, std::span<const Detection> detections, const Vec2& position,

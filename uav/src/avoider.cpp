@@ -43,6 +43,22 @@ std::size_t require(std::optional<std::size_t> index, std::string_view kind,
 
 }  // namespace
 
+std::string_view to_string(AvoiderParams::Aim aim) noexcept {
+  return aim == AvoiderParams::Aim::nearest ? "nearest" : "silhouette";
+}
+
+std::optional<AvoiderParams::Aim> aim_from_string(std::string_view name) noexcept {
+  if (name == "nearest") return AvoiderParams::Aim::nearest;
+  if (name == "silhouette") return AvoiderParams::Aim::silhouette;
+  return std::nullopt;
+}
+
+AvoiderParams::Aim parse_aim(std::string_view name, std::string_view where) {
+  if (const std::optional<AvoiderParams::Aim> aim = aim_from_string(name)) return *aim;
+  throw Error(std::string(where) + ": unknown aim '" + std::string(name) +
+              "' (aims: nearest, silhouette)");
+}
+
 void AvoiderParams::validate(std::string_view where) const {
   if (!std::isfinite(engage_distance) || engage_distance <= 0.0) {
     fail(where, "engage_distance", "must be finite and > 0", engage_distance);

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <unordered_set>
@@ -632,10 +633,8 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
     }
     if (const auto aim = it->find("aim"); aim != it->end()) {
       const std::string v = r.string(*aim, "/avoider/aim");
-      if (v == "nearest") {
-        s.avoider.aim = AvoiderParams::Aim::nearest;
-      } else if (v == "silhouette") {
-        s.avoider.aim = AvoiderParams::Aim::silhouette;
+      if (const std::optional<AvoiderParams::Aim> a = aim_from_string(v)) {
+        s.avoider.aim = *a;
       } else {
         r.fail("/avoider/aim", "expected \"nearest\" or \"silhouette\", got \"" + v + "\"");
       }
@@ -770,21 +769,20 @@ std::string scenario_to_json(const ScenarioSpec& s) {
                    {"field_of_view", s.sensor.field_of_view},
                    {"range_noise_sd", s.sensor.range_noise_sd},
                    {"bearing_noise_sd", s.sensor.bearing_noise_sd}};
-  doc["avoider"] = {
-      {"engage_distance", s.avoider.engage_distance},
-      {"release_distance", s.avoider.release_distance},
-      {"release_time", s.avoider.release_time},
-      {"head_on_band", s.avoider.head_on_band},
-      {"weight_floor", s.avoider.weight_floor},
-      {"escape_speed", s.avoider.escape_speed},
-      {"hold_distance", s.avoider.hold_distance},
-      {"aim", s.avoider.aim == AvoiderParams::Aim::nearest ? "nearest" : "silhouette"},
-      {"gap_clearance", s.avoider.gap_clearance},
-      {"side_hysteresis", s.avoider.side_hysteresis},
-      {"turn_gain", s.avoider.turn_gain},
-      {"rejoin_look_ahead", s.avoider.rejoin_look_ahead},
-      {"rejoin_turn_rate", s.avoider.rejoin_turn_rate},
-      {"kind", to_string(s.avoider_kind)}};
+  doc["avoider"] = {{"engage_distance", s.avoider.engage_distance},
+                    {"release_distance", s.avoider.release_distance},
+                    {"release_time", s.avoider.release_time},
+                    {"head_on_band", s.avoider.head_on_band},
+                    {"weight_floor", s.avoider.weight_floor},
+                    {"escape_speed", s.avoider.escape_speed},
+                    {"hold_distance", s.avoider.hold_distance},
+                    {"aim", std::string(to_string(s.avoider.aim))},
+                    {"gap_clearance", s.avoider.gap_clearance},
+                    {"side_hysteresis", s.avoider.side_hysteresis},
+                    {"turn_gain", s.avoider.turn_gain},
+                    {"rejoin_look_ahead", s.avoider.rejoin_look_ahead},
+                    {"rejoin_turn_rate", s.avoider.rejoin_turn_rate},
+                    {"kind", to_string(s.avoider_kind)}};
   if (s.avoider_kind == AvoiderKind::potential_field) {
     const PotentialFieldParams& q = s.potential_field;
     doc["avoider"]["potential_field"] = {{"carrot_distance", q.carrot_distance},

@@ -71,6 +71,9 @@ class Engine {
   [[nodiscard]] const EngineSpec& spec() const noexcept;
   [[nodiscard]] std::size_t input_count() const noexcept;
   [[nodiscard]] std::size_t output_count() const noexcept;
+  /// The names of the inputs / outputs, in the order of `evaluate` (allocates).
+  [[nodiscard]] std::vector<std::string> input_names() const;
+  [[nodiscard]] std::vector<std::string> output_names() const;
   /// Index of the input/output called `name`, or nothing.
   [[nodiscard]] std::optional<std::size_t> input_index(std::string_view name) const noexcept;
   [[nodiscard]] std::optional<std::size_t> output_index(std::string_view name) const noexcept;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,8 @@ enum class Compatibility {
   fuzzylite,
 };
 
+/// Both conventions, exact first.
+[[nodiscard]] std::span<const Compatibility> all_compatibilities() noexcept;
 /// `"exact"` or `"fuzzylite"`.
 [[nodiscard]] std::string_view to_string(Compatibility c) noexcept;
 [[nodiscard]] std::optional<Compatibility> compatibility_from_string(

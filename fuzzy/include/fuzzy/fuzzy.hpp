@@ -8,6 +8,7 @@
 #include <fuzzy/interop.hpp>
 #include <fuzzy/json.hpp>
 #include <fuzzy/named_inputs.hpp>
+#include <fuzzy/names.hpp>
 #include <fuzzy/norm.hpp>
 #include <fuzzy/rule.hpp>
 #include <fuzzy/surface.hpp>

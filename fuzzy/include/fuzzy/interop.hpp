@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,8 @@ enum class Format {
   fcl,   ///< IEC 61131-7 Fuzzy Control Language
 };
 
+/// Every format, in declaration order (json first).
+[[nodiscard]] std::span<const Format> all_formats() noexcept;
 /// `"json"`, `"fll"`, `"fis"` or `"fcl"`.
 [[nodiscard]] std::string_view to_string(Format format) noexcept;
 /// The format called `name` (lower case, as `to_string`), or nothing.

@@ -87,6 +87,10 @@ struct Activation {
   friend bool operator==(const Activation&, const Activation&) = default;
 };
 
+/// Every activation method, in declaration order (general first).
+[[nodiscard]] std::span<const Activation::Kind> all_activations() noexcept;
+/// Every comparison of the threshold activation, in declaration order (`<` first).
+[[nodiscard]] std::span<const Activation::Comparison> all_comparisons() noexcept;
 [[nodiscard]] std::string_view to_string(Activation::Kind kind) noexcept;
 [[nodiscard]] std::optional<Activation::Kind> activation_from_string(
     std::string_view name) noexcept;

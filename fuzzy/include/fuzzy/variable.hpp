@@ -40,6 +40,8 @@ enum class WeightedType {
   takagi_sugeno,  ///< z = the term's value (constant or linear in the inputs)
   tsukamoto,      ///< z = the x where the monotonic term equals w
 };
+/// Every weighted type, in declaration order (automatic first).
+[[nodiscard]] std::span<const WeightedType> all_weighted_types() noexcept;
 [[nodiscard]] std::string_view to_string(WeightedType t) noexcept;
 [[nodiscard]] std::optional<WeightedType> weighted_type_from_string(std::string_view name) noexcept;
 
@@ -91,5 +93,13 @@ struct OutputVariable {
 
   friend bool operator==(const OutputVariable& a, const OutputVariable& b);
 };
+
+/// The names of the terms of `variable`, in order.
+[[nodiscard]] std::vector<std::string> term_names(const InputVariable& variable);
+[[nodiscard]] std::vector<std::string> term_names(const OutputVariable& variable);
+/// The index of the term called `name` among the terms of `variable`.
+/// @throws Error "unknown term 'name' of 'variable' (terms: a, b)".
+[[nodiscard]] std::size_t term_index(const InputVariable& variable, std::string_view name);
+[[nodiscard]] std::size_t term_index(const OutputVariable& variable, std::string_view name);
 
 }  // namespace fuzzy

@@ -63,13 +63,6 @@ std::string describe_defuzzifier(const fuzzy::OutputVariable& v) {
 }
 
 template <typename Variable>
-std::string term_names(const Variable& v) {
-  std::vector<std::string> names;
-  for (const fuzzy::Term& t : v.terms) names.push_back(t.name);
-  return join(names, ", ");
-}
-
-template <typename Variable>
 std::string variable_name(const Variable& v) {
   return v.enabled ? v.name : v.name + " (disabled)";
 }
@@ -103,8 +96,8 @@ int run_check(const std::vector<std::string>& args) {
   out += "\ninputs (" + std::to_string(spec.inputs.size()) + "):\n";
   Table inputs({"name", "range", "lock", "terms"});
   for (const fuzzy::InputVariable& v : spec.inputs) {
-    inputs.add(
-        {variable_name(v), format_range(v.min, v.max), v.lock_range ? "yes" : "no", term_names(v)});
+    inputs.add({variable_name(v), format_range(v.min, v.max), v.lock_range ? "yes" : "no",
+                join(fuzzy::term_names(v), ", ")});
   }
   inputs.print(out);
 
@@ -114,7 +107,7 @@ int run_check(const std::vector<std::string>& args) {
     outputs.add({variable_name(v), format_range(v.min, v.max), v.lock_range ? "yes" : "no",
                  describe_defuzzifier(v),
                  v.aggregation ? std::string(fuzzy::to_string(*v.aggregation)) : "none",
-                 format_short(v.default_value), term_names(v)});
+                 format_short(v.default_value), join(fuzzy::term_names(v), ", ")});
   }
   outputs.print(out);
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <fuzzy/fuzzy.hpp>
+#include <support/text.hpp>
 
 namespace fuzzy_cli {
 
@@ -47,7 +48,8 @@ void append_full(std::string& out, double v);
 std::string format_full(double v);
 /// 6 significant digits, for tables a person reads.
 std::string format_short(double v);
-std::string join(const std::vector<std::string>& items, std::string_view sep);
+/// `items` with `sep` between them (the support library's).
+using fuzzynav::support::join;
 
 /// A left-aligned text table; columns separated by two spaces, no trailing blanks.
 class Table {
@@ -74,8 +76,6 @@ void write_stdout(const std::string& text);
 std::string_view trim(std::string_view s);
 /// A complete decimal number, "nan", "inf" or "-inf" (any case, optional sign).
 std::optional<double> parse_number(std::string_view s);
-/// The names of the engine's inputs, in its order.
-std::vector<std::string> input_names(const fuzzy::Engine& engine);
 /// One `name=value` argument: the input's index (claimed in `named`) and the value.
 std::pair<std::size_t, double> parse_assignment(fuzzy::NamedInputs& named, const std::string& arg);
 /// Reads `name=value` arguments into a sample in the engine's input order.

@@ -49,15 +49,6 @@ std::string format_short(double v) {
   return buf;
 }
 
-std::string join(const std::vector<std::string>& items, std::string_view sep) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += sep;
-    out += items[i];
-  }
-  return out;
-}
-
 void Table::print(std::string& out, std::string_view indent) const {
   std::vector<std::size_t> width(header_.size(), 0);
   auto widen = [&](const std::vector<std::string>& row) {
@@ -107,12 +98,6 @@ std::optional<double> parse_number(std::string_view s) {
   const auto [ptr, ec] = std::from_chars(s.data(), last, value, std::chars_format::general);
   if (ec != std::errc() || ptr != last) return std::nullopt;
   return value;
-}
-
-std::vector<std::string> input_names(const fuzzy::Engine& engine) {
-  std::vector<std::string> names;
-  for (const fuzzy::InputVariable& v : engine.spec().inputs) names.push_back(v.name);
-  return names;
 }
 
 std::pair<std::size_t, double> parse_assignment(fuzzy::NamedInputs& named, const std::string& arg) {

@@ -123,8 +123,8 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
     }
   }
   if (header.empty()) {
-    throw InputError(
-        "stdin: no header line (expected the input names: " + join(input_names(engine), ",") + ")");
+    throw InputError("stdin: no header line (expected the input names: " +
+                     join(engine.input_names(), ",") + ")");
   }
   const std::string where_header = "stdin:" + std::to_string(line_no) + ": ";
   // column[c] = the input index of CSV column c.
@@ -136,7 +136,7 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
   }
   if (!unknown.empty()) {
     throw InputError(where_header + (unknown.size() == 1 ? "unknown column " : "unknown columns ") +
-                     quoted_list(unknown) + " (inputs: " + join(input_names(engine), ", ") + ")");
+                     quoted_list(unknown) + " (inputs: " + join(engine.input_names(), ", ") + ")");
   }
   try {
     fuzzy::NamedInputs named(engine);
@@ -156,8 +156,9 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, unsigned threads) {
   Eigen::MatrixXd outputs(static_cast<Eigen::Index>(k_csv_block_rows),
                           static_cast<Eigen::Index>(n_out));
 
-  std::vector<std::string> names = input_names(engine);
-  for (const fuzzy::OutputVariable& v : spec_outputs) names.push_back(v.name);
+  std::vector<std::string> names = engine.input_names();
+  const std::vector<std::string> output_names = engine.output_names();
+  names.insert(names.end(), output_names.begin(), output_names.end());
   std::string out = join(names, ",") + "\n";  // printed with the first block
   bool input_done = false;
   while (!input_done) {

@@ -113,18 +113,14 @@ SurfaceArguments parse_surface_arguments(const std::vector<std::string>& args) {
   return out;
 }
 
-std::string output_names(const fuzzy::Engine& engine) {
-  std::vector<std::string> names;
-  for (const fuzzy::OutputVariable& v : engine.spec().outputs) names.push_back(v.name);
-  return join(names, ", ");
-}
+std::string output_names(const fuzzy::Engine& engine) { return join(engine.output_names(), ", "); }
 
 std::size_t surface_input(const fuzzy::Engine& engine, const std::string& name,
                           std::string_view option) {
   const std::optional<std::size_t> index = engine.input_index(name);
   if (!index || *index >= engine.input_count()) {
     throw InputError(std::string(option) + ": unknown input '" + name +
-                     "' (inputs: " + join(input_names(engine), ", ") + ")");
+                     "' (inputs: " + join(engine.input_names(), ", ") + ")");
   }
   return *index;
 }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -33,6 +34,12 @@ inline constexpr std::size_t k_max_file_size = std::size_t{64} << 20U;  // 64 Mi
 /// @throws FileError "path: cannot read: is a directory", "path: cannot open: reason",
 ///   "path: file larger than 64 MiB (the limit of a KIND)", "path: cannot read: reason".
 std::string read_file(const std::filesystem::path& path, std::string_view kind);
+
+/// Whether `text`, given where a document's text was expected, reads as a file path instead
+/// (for a hint toward the loader): one line of at most 4096 bytes that does not start (after
+/// blanks) with `{`, `[` or `"`, and either ends with one of `extensions` (".json"), holds a
+/// `/`, or names an existing file.
+bool looks_like_file_path(std::string_view text, std::span<const std::string_view> extensions);
 
 /// True for the path "-", which `write_file` takes for the standard output.
 bool is_stdout(const std::filesystem::path& path) noexcept;

@@ -2,6 +2,7 @@
 
 // Text helpers shared by the readers and the SVG/HTML writers. Internal.
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -17,5 +18,10 @@ std::string_view strip_utf8_bom(std::string_view text) noexcept;
 /// &amp; &lt; &gt; &quot; &#39; (the last one valid in XML and in every HTML version).
 /// Bytes are copied as they are otherwise: the caller passes valid UTF-8.
 std::string xml_escape(std::string_view text);
+
+/// `items` in order with `separator` between two of them ("a, b, c"; "" for none): the
+/// lists of valid names in messages.
+std::string join(std::span<const std::string> items, std::string_view separator = ", ");
+std::string join(std::span<const std::string_view> items, std::string_view separator = ", ");
 
 }  // namespace fuzzynav::support

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include <uav/avoider.hpp>
 #include <uav/sensor.hpp>
@@ -17,6 +19,8 @@ enum class Mode : std::uint8_t {
 };
 /// "track", "avoid", "rejoin".
 [[nodiscard]] const char* to_string(Mode mode) noexcept;
+/// The names of the modes in declaration order: {"track", "avoid", "rejoin"}.
+[[nodiscard]] std::vector<std::string> mode_names();
 
 /// The hand-over between the tracker and an avoider (docs/uav.md, "Arbitration"): a small
 /// state machine over the sensor's sweeps, with hysteresis in distance and in time.

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -63,6 +64,14 @@ struct AvoiderParams {
   /// Throws uav::Error naming the bad field and value; `where` prefixes the field.
   void validate(std::string_view where = "avoider") const;
 };
+
+/// "nearest" or "silhouette" (the scenario file's and Python's spelling).
+[[nodiscard]] std::string_view to_string(AvoiderParams::Aim aim) noexcept;
+/// The aim spelled `name` as `to_string` spells it, or nothing.
+[[nodiscard]] std::optional<AvoiderParams::Aim> aim_from_string(std::string_view name) noexcept;
+/// The aim spelled `name`. @throws Error "where: unknown aim 'x' (aims: nearest, silhouette)".
+[[nodiscard]] AvoiderParams::Aim parse_aim(std::string_view name,
+                                           std::string_view where = "avoider");
 
 /// The paper's fuzzy logic controller (section 3) wrapped for several obstacles.
 ///

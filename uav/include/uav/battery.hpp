@@ -93,6 +93,11 @@ struct BatteryOptions {
 struct BatteryReport {
   std::vector<ScenarioSpec> layouts;
   std::vector<BatteryRun> runs;
+
+  /// The layout that runs[run] flew: layouts[run % layouts.size()]. `run` < runs.size().
+  [[nodiscard]] const ScenarioSpec& layout_of(std::size_t run) const {
+    return layouts[run % layouts.size()];
+  }
 };
 
 /// Generates the layouts and flies them with each avoider (run_battery); `progress(avoider,
