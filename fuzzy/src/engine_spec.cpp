@@ -21,6 +21,7 @@
 #include <fuzzy/term.hpp>
 #include <fuzzy/variable.hpp>
 #include <support/json_location.hpp>
+#include <support/text.hpp>
 
 #include "resolved.hpp"
 #include "suggest.hpp"
@@ -49,16 +50,7 @@ std::string format_range(double min, double max) {
 
 // A user-supplied string in a message: quoted, control characters replaced,
 // very long strings shortened.
-std::string quote(std::string_view s) {
-  constexpr std::size_t k_max_shown = 60;
-  std::string out = "'";
-  for (char ch : s.substr(0, k_max_shown)) {
-    const auto c = static_cast<unsigned char>(ch);
-    out += (c < 0x20 || c == 0x7F) ? '?' : ch;
-  }
-  if (s.size() > k_max_shown) out += "...";
-  return out + "'";
-}
+std::string quote(std::string_view s) { return fuzzynav::support::quote_for_message(s, 60); }
 
 using fuzzynav::support::json_pointer::token;
 

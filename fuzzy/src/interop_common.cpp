@@ -16,6 +16,7 @@
 #include <fuzzy/rule.hpp>
 
 #include <support/file.hpp>
+#include <support/text.hpp>
 
 namespace fuzzy::detail {
 
@@ -94,14 +95,7 @@ std::string_view trim(std::string_view text) {
 }
 
 std::string quote_text(std::string_view text) {
-  constexpr std::size_t k_max_shown = 80;
-  std::string out = "'";
-  for (const char ch : text.substr(0, k_max_shown)) {
-    const auto c = static_cast<unsigned char>(ch);
-    out += (c < 0x20 || c == 0x7F) ? '?' : ch;
-  }
-  if (text.size() > k_max_shown) out += "...";
-  return out + "'";
+  return fuzzynav::support::quote_for_message(text, 80);
 }
 
 void SourceMap::add(const std::string& pointer, std::size_t line, std::string_view text) {

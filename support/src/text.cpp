@@ -17,6 +17,16 @@ std::string join_items(const Items& items, std::string_view separator) {
 
 }  // namespace
 
+std::string quote_for_message(std::string_view text, std::size_t max_shown) {
+  std::string out = "'";
+  for (const char ch : text.substr(0, max_shown)) {
+    const auto c = static_cast<unsigned char>(ch);
+    out += (c < 0x20 || c == 0x7F) ? '?' : ch;
+  }
+  if (text.size() > max_shown) out += "...";
+  return out + "'";
+}
+
 std::string join(std::span<const std::string> items, std::string_view separator) {
   return join_items(items, separator);
 }

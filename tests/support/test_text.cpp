@@ -9,6 +9,7 @@
 namespace {
 
 using fuzzynav::support::join;
+using fuzzynav::support::quote_for_message;
 using fuzzynav::support::strip_utf8_bom;
 using fuzzynav::support::xml_escape;
 
@@ -39,6 +40,18 @@ TEST(SupportText, JoinPutsTheSeparatorBetweenItemsOnly) {
   const std::vector<std::string_view> views = {"x", "y"};
   EXPECT_EQ(join(views, " or "), "x or y");
   EXPECT_EQ(join(std::vector<std::string_view>{}, "-"), "");
+}
+
+TEST(SupportText, QuoteForMessageReplacesControlsAndCuts) {
+  EXPECT_EQ(quote_for_message("hot", 60), "'hot'");
+  EXPECT_EQ(quote_for_message("", 60), "''");
+  EXPECT_EQ(quote_for_message("a\tb\nc\x7F"
+                              "d",
+                              60),
+            "'a?b?c?d'");
+  EXPECT_EQ(quote_for_message("abcdef", 6), "'abcdef'");
+  EXPECT_EQ(quote_for_message("abcdefg", 6), "'abcdef...'");
+  EXPECT_EQ(quote_for_message("\xC3\xA9", 60), "'\xC3\xA9'");  // UTF-8 bytes kept
 }
 
 }  // namespace

@@ -98,15 +98,6 @@ TEST(RelativeView, ZeroRelativeVelocityIsTheSensorsView) {
   EXPECT_DOUBLE_EQ(v.right, -1.0);
 }
 
-TEST(RelativeView, AheadIsAnOverlapWithTheBand) {
-  const uav::RelativeView v{0.5, 0.6, 0.3};
-  EXPECT_TRUE(v.ahead(0.31));
-  EXPECT_FALSE(v.ahead(0.29));
-  const uav::RelativeView w{-0.5, -0.3, -0.6};
-  EXPECT_TRUE(w.ahead(0.31));
-  EXPECT_FALSE(w.ahead(0.29));
-}
-
 // ---------------------------------------------------------------------------------------------
 // Arbiter
 

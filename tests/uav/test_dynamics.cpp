@@ -161,7 +161,14 @@ TEST(Autopilot, ValidateNamesTheField) {
     Autopilot{0.0, 0.5, 1.0}.validate();
     FAIL() << "no throw";
   } catch (const uav::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("tau_v"), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(), "autopilot/tau_v: must be positive and finite, got 0");
+  }
+  try {
+    // The place is the caller's; the value is printed as it reads back (not 6 digits).
+    Autopilot{1.0, 0.123456789, -0.1234567891}.validate("/vehicle");
+    FAIL() << "no throw";
+  } catch (const uav::Error& e) {
+    EXPECT_STREQ(e.what(), "/vehicle/zeta: must be positive and finite, got -0.1234567891");
   }
   EXPECT_THROW((Autopilot{1.0, -1.0, 1.0}.validate()), uav::Error);
   EXPECT_THROW((Autopilot{1.0, 1.0, std::nan("")}.validate()), uav::Error);

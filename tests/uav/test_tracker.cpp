@@ -224,7 +224,16 @@ TEST(TrackerParamsValidation, NamesTheField) {
     const Tracker t(Autopilot{}, p);
     FAIL() << "no throw";
   } catch (const uav::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("kp"), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(), "tracker/kp: must be positive and finite, got -1");
+  }
+  TrackerParams s;
+  s.limits.speed_max = -12.345678901;  // < speed_min 0
+  try {
+    s.validate("/tracker");
+    FAIL() << "no throw";
+  } catch (const uav::Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "/tracker/speed_max: must be finite and >= speed_min, got -12.345678901");
   }
   TrackerParams q;
   q.limits.speed_max = -1.0;

@@ -11,6 +11,7 @@
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/json.hpp>
+#include "messages.hpp"
 
 namespace uav {
 namespace {
@@ -27,9 +28,7 @@ std::string field(std::string_view where, std::string_view name) {
 
 [[noreturn]] void fail(std::string_view where, std::string_view name, std::string_view what,
                        double value) {
-  std::ostringstream os;
-  os << field(where, name) << ": " << what << ", got " << value;
-  throw Error(os.str());
+  detail::fail_value(field(where, name), what, value);
 }
 
 std::size_t require(std::optional<std::size_t> index, std::string_view kind,

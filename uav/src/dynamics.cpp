@@ -5,17 +5,16 @@
 #include <string>
 
 #include <uav/error.hpp>
+#include "messages.hpp"
 
 namespace uav {
 
 namespace detail {
 namespace {
 
-void require_positive(const char* field, double value) {
+void require_positive(std::string_view where, const char* field, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    std::ostringstream os;
-    os << "uav::Autopilot: " << field << " must be positive and finite, got " << value;
-    throw uav::Error(os.str());
+    fail_value(std::string(where) + '/' + field, "must be positive and finite", value);
   }
 }
 
@@ -50,10 +49,10 @@ S rk4(const Autopilot& ap, const S& s, const Command& u, double dt) noexcept {
 }  // namespace
 }  // namespace detail
 
-void Autopilot::validate() const {
-  detail::require_positive("tau_v", tau_v);
-  detail::require_positive("tau_theta", tau_theta);
-  detail::require_positive("zeta", zeta);
+void Autopilot::validate(std::string_view where) const {
+  detail::require_positive(where, "tau_v", tau_v);
+  detail::require_positive(where, "tau_theta", tau_theta);
+  detail::require_positive(where, "zeta", zeta);
 }
 
 PaperState paper_state(const Vec2& position, double v, double heading_at_origin) noexcept {

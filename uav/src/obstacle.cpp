@@ -8,6 +8,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include "messages.hpp"
 
 namespace uav {
 namespace detail {
@@ -39,11 +40,7 @@ bool segments_touch(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& 
 
 bool finite(const Vec2& v) noexcept { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
-std::string str(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string str(double v) { return number_text(v); }
 
 std::string str(const Vec2& v) { return "(" + str(v.x()) + ", " + str(v.y()) + ")"; }
 

@@ -10,15 +10,15 @@
 
 #include <uav/error.hpp>
 
+#include "messages.hpp"
+
 namespace uav {
 
 namespace detail {
 namespace {
 
 [[noreturn]] void fail(const std::string& where, const std::string& what, double value) {
-  std::ostringstream os;
-  os << where << ": " << what << ", got " << value;
-  throw uav::Error(os.str());
+  fail_value(where, what, value);
 }
 
 void require_positive(const std::string& where, double value) {
@@ -27,9 +27,7 @@ void require_positive(const std::string& where, double value) {
 
 void require_finite(const std::string& where, const Vec2& p) {
   if (!p.allFinite()) {
-    std::ostringstream os;
-    os << where << ": must be finite, got [" << p.x() << ", " << p.y() << "]";
-    throw uav::Error(os.str());
+    throw uav::Error(where + ": must be finite, got " + point_text(p));
   }
 }
 
@@ -40,10 +38,8 @@ PathSegment make_leg(const std::string& where, const Vec2& a, const Vec2& b) {
   require_finite(where, b);
   const double len = (b - a).norm();
   if (!(len > 0.0)) {
-    std::ostringstream os;
-    os << where << ": consecutive points must be distinct, got [" << a.x() << ", " << a.y()
-       << "] twice";
-    throw uav::Error(os.str());
+    throw uav::Error(where + ": consecutive points must be distinct, got " + point_text(a) +
+                     " twice");
   }
   PathSegment seg;
   seg.start = a;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "carrot.hpp"
+#include "messages.hpp"
 
 namespace uav {
 namespace {
@@ -17,9 +18,7 @@ constexpr std::size_t k_reserved_obstacles = 16;
 
 [[noreturn]] void fail(std::string_view where, std::string_view name, std::string_view what,
                        double value) {
-  std::ostringstream os;
-  os << where << '/' << name << ": " << what << ", got " << value;
-  throw Error(os.str());
+  detail::fail_value(std::string(where) + '/' + std::string(name), what, value);
 }
 
 void positive(std::string_view where, std::string_view name, double value) {

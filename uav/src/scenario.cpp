@@ -19,6 +19,7 @@
 #include <support/file.hpp>
 #include <support/json_location.hpp>
 #include <uav/error.hpp>
+#include "messages.hpp"
 
 namespace uav {
 namespace {
@@ -26,9 +27,7 @@ namespace {
 // ---- validation ----------------------------------------------------------------------
 
 [[noreturn]] void bad(const std::string& pointer, std::string_view what, double value) {
-  std::ostringstream os;
-  os << pointer << ": " << what << ", got " << value;
-  throw Error(os.str());
+  detail::fail_value(pointer, what, value);
 }
 
 void positive(const std::string& pointer, double value) {
@@ -55,10 +54,8 @@ constexpr double k_max_logged = 2e7;
 
 void coordinate(const std::string& pointer, const Vec2& p) {
   if (!(p.allFinite() && p.cwiseAbs().maxCoeff() <= k_max_coordinate)) {
-    std::ostringstream os;
-    os << pointer << ": coordinates must be finite and at most 1e9 ft, got [" << p.x() << ", "
-       << p.y() << "]";
-    throw Error(os.str());
+    throw Error(pointer + ": coordinates must be finite and at most 1e9 ft, got " +
+                detail::point_text(p));
   }
 }
 
@@ -109,7 +106,7 @@ const char* to_string(AvoiderKind kind) noexcept {
 }
 
 void ScenarioSpec::validate() const {
-  located("/vehicle", [&] { autopilot.validate(); });
+  autopilot.validate("/vehicle");
   coordinate("/start/position", start_position);
   if (!std::isfinite(start_heading)) bad("/start/heading", "must be finite", start_heading);
   if (!(std::isfinite(start_speed) && start_speed >= 0.0 && start_speed <= k_max_speed)) {
@@ -117,11 +114,10 @@ void ScenarioSpec::validate() const {
   }
   if (model == VehicleModel::paper && start_position.norm() > 0.0) {
     // The paper's model is polar about the departure point: it starts there.
-    std::ostringstream os;
-    os << "/start/position: the paper model starts at its departure point, the origin; this "
-          "start is ["
-       << start_position.x() << ", " << start_position.y() << "]";
-    throw Error(os.str());
+    throw Error(
+        "/start/position: the paper model starts at its departure point, the origin; this "
+        "start is " +
+        detail::point_text(start_position));
   }
   located("/path", [&] { (void)Path::from_spec(path); });
   for (std::size_t i = 0; i < path.points.size(); ++i) {
@@ -131,7 +127,7 @@ void ScenarioSpec::validate() const {
   if (path.kind == PathKind::arc && path.radius > k_max_coordinate) {
     bad("/path/radius", "must be at most 1e9 ft", path.radius);
   }
-  located("/tracker", [&] { tracker.validate(); });
+  tracker.validate("/tracker");
   if (tracker.limits.speed_max > k_max_speed) {
     bad("/tracker/speed_max", "must be at most 1e5 ft/s", tracker.limits.speed_max);
   }
@@ -175,12 +171,10 @@ void ScenarioSpec::validate() const {
   // radius (at least 1 ft) between two of them.
   const double hop = step * tracker.limits.speed_max;
   if (hop > std::max(safety_radius, 1.0)) {
-    std::ostringstream os;
-    os << "/step: the UAV can fly step x tracker speed_max = " << hop
-       << " ft between samples, more than the safety radius (or 1 ft): an obstacle could be "
-          "crossed unseen; got "
-       << step;
-    throw Error(os.str());
+    throw Error("/step: the UAV can fly step x tracker speed_max = " + detail::number_text(hop) +
+                " ft between samples, more than the safety radius (or 1 ft): an obstacle could "
+                "be crossed unseen; got " +
+                detail::number_text(step));
   }
   positive("/rejoin_tolerance", rejoin_tolerance);
   positive("/arrival_radius", arrival_radius);
@@ -189,11 +183,10 @@ void ScenarioSpec::validate() const {
     const Obstacle o(obstacles[i]);
     const double gap = o.signed_distance(start_position);
     if (gap < safety_radius) {
-      std::ostringstream os;
-      os << "/obstacles/" << i << ": the UAV starts " << (gap < 0.0 ? "inside" : "within")
-         << " this obstacle's safety radius (distance " << gap << " ft, safety radius "
-         << safety_radius << " ft)";
-      throw Error(os.str());
+      throw Error("/obstacles/" + std::to_string(i) + ": the UAV starts " +
+                  (gap < 0.0 ? "inside" : "within") + " this obstacle's safety radius (distance " +
+                  detail::number_text(gap) + " ft, safety radius " +
+                  detail::number_text(safety_radius) + " ft)");
     }
   }
 }
@@ -405,28 +398,23 @@ void read_path(const Reader& r, const Json& v, const std::string& p, PathSpec& p
   // The checks Path::from_spec makes too, here with the JSON pointer of the value.
   auto positive = [&](double x, std::string_view key) {
     if (!(std::isfinite(x) && x > 0.0)) {
-      std::ostringstream os;
-      os << "must be positive and finite, got " << x;
-      r.fail(child(p, key), os.str());
+      r.fail(child(p, key), "must be positive and finite, got " + detail::number_text(x));
     }
   };
   positive(path.speed, "speed");
   if (path.kind == PathKind::arc) {
     positive(path.radius, "radius");
     if (!(std::isfinite(path.sweep) && path.sweep != 0.0)) {
-      std::ostringstream os;
-      os << "must be finite and non-zero, got " << path.sweep;
-      r.fail(child(p, "sweep"), os.str());
+      r.fail(child(p, "sweep"),
+             "must be finite and non-zero, got " + detail::number_text(path.sweep));
     }
   }
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const Vec2& q = path.points[i];
     if (!q.allFinite()) r.fail(child(child(p, "points"), i), "must be finite");
     if (path.kind != PathKind::arc && i > 0 && q == path.points[i - 1]) {
-      std::ostringstream os;
-      os << "repeats the point before it, [" << q.x() << ", " << q.y()
-         << "]: consecutive points must be distinct";
-      r.fail(child(child(p, "points"), i), os.str());
+      r.fail(child(child(p, "points"), i), "repeats the point before it, " + detail::point_text(q) +
+                                               ": consecutive points must be distinct");
     }
   }
 }
@@ -533,12 +521,10 @@ ScenarioSpec scenario_from_json(std::string_view text, const std::filesystem::pa
   }
   if (s.model == VehicleModel::paper && s.start_position.norm() > 0.0) {
     const bool given = start != doc.end() && start->contains("position");
-    std::ostringstream os;
-    os << "the paper model starts at its departure point, the origin; "
-       << (given ? "this start is [" : "this path starts at [") << s.start_position.x() << ", "
-       << s.start_position.y() << "]";
     r.fail(given ? "/start/position" : (s.path.kind == PathKind::arc ? "/path" : "/path/points/0"),
-           os.str());
+           std::string("the paper model starts at its departure point, the origin; ") +
+               (given ? "this start is " : "this path starts at ") +
+               detail::point_text(s.start_position));
   }
   if (const auto it = doc.find("tracker"); it != doc.end()) {
     r.object(*it, "/tracker",

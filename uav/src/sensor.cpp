@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include "messages.hpp"
 
 namespace uav {
 namespace detail {
@@ -13,11 +14,7 @@ namespace {
 
 double cross2(const Vec2& a, const Vec2& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return number_text(v); }
 
 /// The footprint's angular part, in the frame of a UAV at `origin` with
 /// heading `heading`: bearings within +-half_fov (the apex included).

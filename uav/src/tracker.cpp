@@ -7,16 +7,15 @@
 #include <Eigen/LU>
 
 #include <uav/error.hpp>
+#include "messages.hpp"
 
 namespace uav {
 
 namespace detail {
 namespace {
 
-[[noreturn]] void bad(const char* where, const char* what, double value) {
-  std::ostringstream os;
-  os << where << ": " << what << ", got " << value;
-  throw uav::Error(os.str());
+[[noreturn]] void bad(std::string_view where, const char* field, const char* what, double value) {
+  fail_value(std::string(where) + '/' + field, what, value);
 }
 
 double cross(const Vec2& a, const Vec2& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
@@ -44,33 +43,32 @@ TrackerOutput finish(const Command& raw, double heading_now, const CommandLimits
 }  // namespace
 }  // namespace detail
 
-void CommandLimits::validate() const {
-  if (!std::isfinite(speed_min))
-    detail::bad("CommandLimits.speed_min", "must be finite", speed_min);
+void CommandLimits::validate(std::string_view where) const {
+  if (!std::isfinite(speed_min)) detail::bad(where, "speed_min", "must be finite", speed_min);
   if (!(std::isfinite(speed_max) && speed_max >= speed_min)) {
-    detail::bad("CommandLimits.speed_max", "must be finite and >= speed_min", speed_max);
+    detail::bad(where, "speed_max", "must be finite and >= speed_min", speed_max);
   }
   if (!(heading_step_max > 0.0 && heading_step_max <= std::numbers::pi)) {
-    detail::bad("CommandLimits.heading_step_max", "must be in (0, pi]", heading_step_max);
+    detail::bad(where, "heading_step_max", "must be in (0, pi]", heading_step_max);
   }
 }
 
-void TrackerParams::validate() const {
+void TrackerParams::validate(std::string_view where) const {
   if (!(std::isfinite(gains.kp) && gains.kp > 0.0)) {
-    detail::bad("TrackerParams.gains.kp", "must be positive and finite", gains.kp);
+    detail::bad(where, "kp", "must be positive and finite", gains.kp);
   }
   if (!(std::isfinite(gains.kd) && gains.kd > 0.0)) {
-    detail::bad("TrackerParams.gains.kd", "must be positive and finite", gains.kd);
+    detail::bad(where, "kd", "must be positive and finite", gains.kd);
   }
-  limits.validate();
+  limits.validate(where);
   if (!(std::isfinite(singular_radius) && singular_radius > 0.0)) {
-    detail::bad("TrackerParams.singular_radius", "must be positive and finite", singular_radius);
+    detail::bad(where, "singular_radius", "must be positive and finite", singular_radius);
   }
   if (!(std::isfinite(look_ahead) && look_ahead > 0.0)) {
-    detail::bad("TrackerParams.look_ahead", "must be positive and finite", look_ahead);
+    detail::bad(where, "look_ahead", "must be positive and finite", look_ahead);
   }
   if (!(std::isfinite(hold_time) && hold_time >= 0.0)) {
-    detail::bad("TrackerParams.hold_time", "must be finite and >= 0", hold_time);
+    detail::bad(where, "hold_time", "must be finite and >= 0", hold_time);
   }
 }
 

@@ -2,6 +2,7 @@
 
 // Text helpers shared by the readers and the SVG/HTML writers. Internal.
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,6 +19,10 @@ std::string_view strip_utf8_bom(std::string_view text) noexcept;
 /// &amp; &lt; &gt; &quot; &#39; (the last one valid in XML and in every HTML version).
 /// Bytes are copied as they are otherwise: the caller passes valid UTF-8.
 std::string xml_escape(std::string_view text);
+
+/// `text` in single quotes for a message: control characters (below 0x20, and 0x7F) shown as
+/// '?', and a text longer than `max_shown` bytes cut there and followed by "...".
+std::string quote_for_message(std::string_view text, std::size_t max_shown);
 
 /// `items` in order with `separator` between two of them ("a, b, c"; "" for none): the
 /// lists of valid names in messages.

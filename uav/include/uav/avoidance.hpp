@@ -26,8 +26,6 @@ struct RelativeView {
   double alpha = 0.0;  ///< the nearest point, wrapped to (-pi, pi]
   double left = 0.0;   ///< the silhouette's counter-clockwise edge (>= alpha, unwrapped)
   double right = 0.0;  ///< the silhouette's clockwise edge (<= alpha, unwrapped)
-  /// Whether some of the silhouette lies within +-`half` of the relative velocity's direction.
-  [[nodiscard]] bool ahead(double half) const noexcept { return right < half && left > -half; }
 };
 
 /// The view of `detection` from a UAV moving with `own_velocity` whose sensor looks along

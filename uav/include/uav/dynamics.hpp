@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string_view>
 #include <variant>
 
 #include <Eigen/Core>
@@ -25,7 +26,9 @@ struct Autopilot {
   /// Heading damping b1 = 2 zeta / tau_theta, 1/s.
   [[nodiscard]] double b1() const noexcept { return 2.0 * zeta / tau_theta; }
   /// Throws uav::Error naming the bad field and value.
-  void validate() const;
+  /// Throws uav::Error "where/tau_v: must be positive and finite, got 0" (likewise tau_theta,
+  /// zeta); `where` is the place of these settings (the scenario's "/vehicle").
+  void validate(std::string_view where = "autopilot") const;
 };
 
 /// The command U = (v_c, theta_c) to the autopilots: speed (ft/s) and heading (rad).

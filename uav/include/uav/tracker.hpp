@@ -1,6 +1,7 @@
 #pragma once
 
 #include <numbers>
+#include <string_view>
 
 #include <uav/dynamics.hpp>
 #include <uav/path.hpp>
@@ -25,8 +26,9 @@ struct CommandLimits {
   /// Largest |theta_c - theta| commanded, rad: keeps the heading error inside the branch
   /// where wrap() is the identity and the autopilot's response "within reach".
   double heading_step_max = std::numbers::pi / 2.0;
-  /// Throws uav::Error naming the bad field and value.
-  void validate() const;
+  /// Throws uav::Error "where/speed_max: must be finite and >= speed_min, got -1" (the field
+  /// and the value); `where` is the place of these settings (the scenario's "/tracker").
+  void validate(std::string_view where = "limits") const;
 };
 
 /// Clamp `u` to `limits`: speed into [speed_min, speed_max]; heading to within
@@ -50,8 +52,9 @@ struct TrackerParams {
   /// hold is then the one the law asks for. Without it the paper model, whose lateral
   /// stiffness is l b0, settles with a bias of about b0 (l theta') T / (2 kp).
   double hold_time = 0.0;
-  /// Throws uav::Error naming the bad field and value.
-  void validate() const;
+  /// Throws uav::Error "where/kp: must be positive and finite, got -1", the fields named as
+  /// the scenario file's "tracker" keys (kp, kd, speed_min, ..., look_ahead; hold_time).
+  void validate(std::string_view where = "tracker") const;
 };
 
 /// What the tracker decided, for logs and tests.
