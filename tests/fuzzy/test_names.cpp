@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error_of.hpp"
+
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fuzzy/engine.hpp>
@@ -15,15 +18,10 @@ namespace {
 
 using Names = std::vector<std::string>;
 
-/// The message of the fuzzy::Error that `f` throws ("" when it throws none).
+/// The message of the fuzzy::Error that `f` throws.
 template <typename F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const fuzzy::Error& e) {
-    return e.what();
-  }
-  return "";
+  return fuzzynav_test::error_of<fuzzy::Error>(std::forward<F>(f));
 }
 
 TEST(Names, ListEveryValueInTheFormatsSpelling) {

@@ -13,9 +13,12 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "common/error_of.hpp"
 
 #include <uav/error.hpp>
 #include <uav/scenario.hpp>
@@ -31,13 +34,7 @@ double seconds_since(Clock::time_point start) {
 
 template <typename F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const uav::Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no uav::Error thrown";
-  return {};
+  return fuzzynav_test::error_of<uav::Error>(std::forward<F>(f));
 }
 
 const std::string k_scenario = R"({

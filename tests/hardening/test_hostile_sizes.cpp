@@ -16,9 +16,12 @@
 #include <regex>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "common/error_of.hpp"
 
 #include <fuzzy/engine.hpp>
 #include <fuzzy/engine_spec.hpp>
@@ -48,13 +51,7 @@ double seconds_since(Clock::time_point start) {
 /// The message of the fuzzy::Error `f` throws (fails the test if none).
 template <typename F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const fuzzy::Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no fuzzy::Error thrown";
-  return {};
+  return fuzzynav_test::error_of<fuzzy::Error>(std::forward<F>(f));
 }
 
 fuzzy::Term term(std::string name, Shape shape, std::vector<double> params) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error_of.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -38,12 +40,7 @@ void expect_near(const Vec2& got, const Vec2& want, double tol = k_tol) {
 
 template <class F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const uav::Error& e) {
-    return e.what();
-  }
-  return "no error";
+  return fuzzynav_test::error_of<uav::Error>(f);
 }
 
 TEST(ObstacleGeometry, Circle) {
