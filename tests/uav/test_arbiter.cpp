@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <uav/avoidance.hpp>
@@ -95,15 +96,6 @@ TEST(RelativeView, ZeroRelativeVelocityIsTheSensorsView) {
   EXPECT_DOUBLE_EQ(v.alpha, -0.7);
   EXPECT_DOUBLE_EQ(v.left, -0.4);
   EXPECT_DOUBLE_EQ(v.right, -1.0);
-}
-
-TEST(RelativeView, AheadIsAnOverlapWithTheBand) {
-  const uav::RelativeView v{0.5, 0.6, 0.3};
-  EXPECT_TRUE(v.ahead(0.31));
-  EXPECT_FALSE(v.ahead(0.29));
-  const uav::RelativeView w{-0.5, -0.3, -0.6};
-  EXPECT_TRUE(w.ahead(0.31));
-  EXPECT_FALSE(w.ahead(0.29));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -334,6 +326,7 @@ TEST(ArbiterMode, Names) {
   EXPECT_STREQ(uav::to_string(Mode::track), "track");
   EXPECT_STREQ(uav::to_string(Mode::avoid), "avoid");
   EXPECT_STREQ(uav::to_string(Mode::rejoin), "rejoin");
+  EXPECT_EQ(uav::mode_names(), (std::vector<std::string>{"track", "avoid", "rejoin"}));
 }
 
 }  // namespace

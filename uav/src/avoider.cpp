@@ -11,6 +11,7 @@
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/json.hpp>
+#include "messages.hpp"
 
 namespace uav {
 namespace {
@@ -27,9 +28,7 @@ std::string field(std::string_view where, std::string_view name) {
 
 [[noreturn]] void fail(std::string_view where, std::string_view name, std::string_view what,
                        double value) {
-  std::ostringstream os;
-  os << field(where, name) << ": " << what << ", got " << value;
-  throw Error(os.str());
+  detail::fail_value(field(where, name), what, value);
 }
 
 std::size_t require(std::optional<std::size_t> index, std::string_view kind,
@@ -42,6 +41,22 @@ std::size_t require(std::optional<std::size_t> index, std::string_view kind,
 }
 
 }  // namespace
+
+std::string_view to_string(AvoiderParams::Aim aim) noexcept {
+  return aim == AvoiderParams::Aim::nearest ? "nearest" : "silhouette";
+}
+
+std::optional<AvoiderParams::Aim> aim_from_string(std::string_view name) noexcept {
+  if (name == "nearest") return AvoiderParams::Aim::nearest;
+  if (name == "silhouette") return AvoiderParams::Aim::silhouette;
+  return std::nullopt;
+}
+
+AvoiderParams::Aim parse_aim(std::string_view name, std::string_view where) {
+  if (const std::optional<AvoiderParams::Aim> aim = aim_from_string(name)) return *aim;
+  throw Error(std::string(where) + ": unknown aim '" + std::string(name) +
+              "' (aims: nearest, silhouette)");
+}
 
 void AvoiderParams::validate(std::string_view where) const {
   if (!std::isfinite(engage_distance) || engage_distance <= 0.0) {
