@@ -17,6 +17,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <fuzzy/engine.hpp>
+#include <fuzzy/json.hpp>
 #include <uav/avoider.hpp>
 #include <uav/battery.hpp>
 #include <uav/error.hpp>
@@ -40,6 +41,9 @@ struct Run {
   uav::ScenarioSpec spec;
   uav::Result result;
   std::vector<uav::Vec2> path;  ///< X*(t) at k_path_points instants over the path's duration
+  /// The fuzzy avoider's rulebase it flew with (the replay's rule tables, pickled with the
+  /// run); null for other avoiders.
+  std::shared_ptr<const fuzzy::Engine> rules;
 };
 
 constexpr std::size_t k_path_points = 400;
@@ -47,7 +51,10 @@ constexpr std::size_t k_path_points = 400;
 Run run_scenario(const uav::ScenarioSpec& spec, const std::optional<uav::Avoider>& avoider) {
   py::gil_scoped_release release;
   uav::Simulation sim = avoider ? uav::Simulation(spec, *avoider) : uav::Simulation(spec);
-  return Run{sim.spec(), sim.run(), sim.path().trace(k_path_points)};
+  const auto* fuzzy_policy = dynamic_cast<const uav::Avoider*>(&sim.policy());
+  return Run{
+      sim.spec(), sim.run(), sim.path().trace(k_path_points),
+      fuzzy_policy ? std::make_shared<const fuzzy::Engine>(fuzzy_policy->engine()) : nullptr};
 }
 
 template <typename F>
@@ -194,7 +201,7 @@ rejoin_turn_rate : float, optional
 /// Result's pickle state: the scenario as JSON and every logged number, exactly.
 py::tuple run_state(const Run& r) {
   const std::vector<uav::Sample>& s = r.result.samples;
-  py::array_t<double> samples({static_cast<py::ssize_t>(s.size()), py::ssize_t{9}});
+  py::array_t<double> samples({static_cast<py::ssize_t>(s.size()), py::ssize_t{12}});
   auto a = samples.mutable_unchecked<2>();
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto row = static_cast<py::ssize_t>(i);
@@ -207,6 +214,9 @@ py::tuple run_state(const Run& r) {
     a(row, 6) = s[i].cross_track;
     a(row, 7) = s[i].nearest;
     a(row, 8) = static_cast<double>(s[i].detections);
+    a(row, 9) = s[i].rule_d;
+    a(row, 10) = s[i].rule_alpha;
+    a(row, 11) = s[i].heading_change;
   }
   py::list poses;
   for (const std::vector<uav::ObstaclePose>& track : r.result.obstacle_poses) {
@@ -229,12 +239,14 @@ py::tuple run_state(const Run& r) {
       py::make_tuple(m.collision, m.min_clearance, m.cross_track_rms, m.cross_track_max,
                      m.path_length_ratio, m.time_to_rejoin, m.rejoined, m.arrival_time,
                      m.time_avoiding, m.mode_switches, m.avoidances, m.duration);
-  return py::make_tuple(uav::scenario_to_json(r.spec), r.result.name, samples, poses, episodes,
-                        metrics, points_array(r.path));
+  return py::make_tuple(
+      uav::scenario_to_json(r.spec), r.result.name, samples, poses, episodes, metrics,
+      points_array(r.path),
+      r.rules ? py::object(py::str(fuzzy::to_json(r.rules->spec()))) : py::object(py::none()));
 }
 
 Run run_from_state(const py::tuple& state) {
-  if (state.size() != 7) throw uav::Error("Result: not a pickled Result");
+  if (state.size() != 7 && state.size() != 8) throw uav::Error("Result: not a pickled Result");
   Run r;
   r.spec = uav::scenario_from_json(state[0].cast<std::string>());
   r.result.name = state[1].cast<std::string>();
@@ -251,6 +263,11 @@ Run run_from_state(const py::tuple& state) {
     x.cross_track = a(i, 6);
     x.nearest = a(i, 7);
     x.detections = static_cast<std::size_t>(a(i, 8));
+    if (a.shape(1) >= 12) {  // pickled before these were logged: NaN
+      x.rule_d = a(i, 9);
+      x.rule_alpha = a(i, 10);
+      x.heading_change = a(i, 11);
+    }
   }
   for (const py::handle h : state[3].cast<py::list>()) {
     const auto p = h.cast<py::array_t<double, py::array::c_style>>();
@@ -282,6 +299,9 @@ Run run_from_state(const py::tuple& state) {
   const auto path = state[6].cast<py::array_t<double, py::array::c_style>>();
   const auto c = path.unchecked<2>();
   for (py::ssize_t i = 0; i < c.shape(0); ++i) r.path.emplace_back(c(i, 0), c(i, 1));
+  if (state.size() == 8 && !state[7].is_none()) {
+    r.rules = std::make_shared<const fuzzy::Engine>(fuzzy::from_json(state[7].cast<std::string>()));
+  }
   return r;
 }
 
@@ -483,6 +503,9 @@ mode : numpy.ndarray of uint8
     Index into ``fuzzynav.uav.MODES`` (``"track"``, ``"avoid"``, ``"rejoin"``).
 detections : numpy.ndarray
     Obstacles the sensor reported at each sample.
+rule_d, rule_alpha, heading_change : numpy.ndarray
+    In avoid mode: the rules' inputs d (ft) and alpha (rad) for the obstacle that weighed
+    most, and the change of course the avoider commanded (rad, + left); NaN otherwise.
 metrics : dict
     collision, min_clearance, cross_track_rms, cross_track_max, path_length_ratio,
     time_to_rejoin, rejoined, arrival_time, time_avoiding, mode_switches, avoidances,
@@ -546,6 +569,21 @@ Picklable (every logged number, exactly) and copyable.
                                  return static_cast<double>(s.detections);
                                });
                              })
+      .def_property_readonly("rule_d",
+                             [](const Run& r) {
+                               return sample_column(r,
+                                                    [](const uav::Sample& s) { return s.rule_d; });
+                             })
+      .def_property_readonly("rule_alpha",
+                             [](const Run& r) {
+                               return sample_column(
+                                   r, [](const uav::Sample& s) { return s.rule_alpha; });
+                             })
+      .def_property_readonly("heading_change",
+                             [](const Run& r) {
+                               return sample_column(
+                                   r, [](const uav::Sample& s) { return s.heading_change; });
+                             })
       .def_property_readonly("mode",
                              [](const Run& r) {
                                const std::vector<uav::Sample>& s = r.result.samples;
@@ -579,6 +617,14 @@ Picklable (every logged number, exactly) and copyable.
             return uav::render_run_svg(r.spec, uav::Path::from_spec(r.spec.path), r.result);
           },
           "The run's SVG figure (the uav-sim report's).")
+      .def(
+          "replay_html",
+          [](const Run& r) {
+            return uav::replay_html(r.spec, uav::Path::from_spec(r.spec.path), r.result,
+                                    r.rules.get());
+          },
+          "The run's interactive replay, a self-contained HTML page (the uav-sim report's "
+          "NAME/replay.html).")
       .def("__len__", [](const Run& r) { return r.result.samples.size(); })
       .def(py::pickle(&run_state, &run_from_state))
       .def("__repr__", [](const Run& r) {

@@ -14,6 +14,7 @@ packages=(
   python3-nbclient python3-nbformat python3-ipykernel
   libfuzzylite-dev fuzzylite
   clang libclang-rt-14-dev clang-format
+  chromium  # the replay page's browser test, headless (tests/uav/check_replay_browser.py)
 )
 
 missing=()

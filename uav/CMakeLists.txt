@@ -10,6 +10,7 @@ add_library(fuzzynav_uav
   src/report_export.cpp
   src/report_figure.cpp
   src/report_html.cpp
+  src/report_replay.cpp
   src/report_text.cpp
   src/scenario.cpp
   src/sensor.cpp

@@ -6,6 +6,7 @@
 """
 
 import math
+import os
 
 import numpy as np
 import matplotlib.pyplot as plt
@@ -14,7 +15,7 @@ from matplotlib.collections import LineCollection
 from ._core import membership as _membership
 from . import uav as _uav
 
-__all__ = ["terms", "surface", "run"]
+__all__ = ["terms", "surface", "run", "replay"]
 
 _MODE_COLOURS = {"track": "tab:blue", "avoid": "tab:red", "rejoin": "tab:green"}
 
@@ -175,3 +176,30 @@ def run(result, *, ax=None, snapshots=3):
                  f"collision {'yes' if m['collision'] else 'no'}")
     ax.legend(loc="best", fontsize="small")
     return fig
+
+
+def replay(result, path):
+    """Writes the interactive replay of a UAV run: a self-contained HTML page.
+
+    The page is the one ``uav-sim`` writes as ``NAME/replay.html`` (made by the C++ report,
+    ``Result.replay_html()``): a time slider and a play button over the run; at the slider's
+    time the UAV, the obstacles and the sensor sector, the mode, the rules' d and alpha, the
+    heading change commanded, and the avoider's rule tables (the paper's Tables 1 and 2) with
+    each cell shaded by its firing strength. Nothing is fetched: it opens from ``file://``.
+
+    Parameters
+    ----------
+    result : fuzzynav.uav.Result
+        What ``Scenario.run()`` returned.
+    path : str or os.PathLike
+        The HTML file written (replaced if it exists).
+
+    Returns
+    -------
+    str
+        ``path``, as given.
+    """
+    html = result.replay_html()
+    with open(os.fspath(path), "w", encoding="utf-8") as f:
+        f.write(html)
+    return path

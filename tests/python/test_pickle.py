@@ -10,7 +10,7 @@ import fuzzynav as fz
 from conftest import RULES_DIR
 
 RESULT_ARRAYS = ("t", "x", "y", "heading", "speed", "cross_track", "nearest", "detections",
-                 "mode", "path")
+                 "rule_d", "rule_alpha", "heading_change", "mode", "path")
 
 
 def same_result(a, b):
@@ -32,6 +32,7 @@ def same_result(a, b):
     assert a.to_csv() == b.to_csv()
     assert a.metrics_json() == b.metrics_json()
     assert a.to_svg() == b.to_svg()
+    assert a.replay_html() == b.replay_html()  # the rulebase flown travels with the run
 
 
 def test_engine_spec_pickles_to_an_equal_spec(tipper):

@@ -16,6 +16,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(test_velocity_obstacle PRIVATE -Wno-mismatched-new-delete)
 endif()
 fuzzynav_add_test(test_report test_report.cpp LIBS ${libs} nlohmann_json::nlohmann_json)
+fuzzynav_add_test(test_replay test_replay.cpp LIBS ${libs} nlohmann_json::nlohmann_json)
 fuzzynav_add_test(test_avoider test_avoider.cpp LIBS ${libs})
 fuzzynav_add_test(test_scenario test_scenario.cpp LIBS ${libs})
 fuzzynav_add_test(test_simulation test_simulation.cpp LIBS ${libs})
@@ -50,4 +51,18 @@ if(Python3_Interpreter_FOUND)
            COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_scenario_schema.py"
                    "${PROJECT_SOURCE_DIR}/uav/scenario.schema.json"
                    "${PROJECT_SOURCE_DIR}/uav/scenarios")
+endif()
+
+# The replay page (uav-sim's NAME/replay.html) in a real browser: Debian's chromium, headless
+# (scripts/install-deps.sh installs it). Without chromium the test fails, saying so.
+if(TARGET uav_sim AND Python3_Interpreter_FOUND)
+  find_program(FUZZYNAV_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT FUZZYNAV_CHROMIUM)
+    set(FUZZYNAV_CHROMIUM chromium)
+  endif()
+  add_test(NAME browser.replay
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_replay_browser.py"
+                   "$<TARGET_FILE:uav_sim>" "${PROJECT_SOURCE_DIR}/uav/scenarios"
+                   "${PROJECT_SOURCE_DIR}/rules/uav_avoidance.json" "${FUZZYNAV_CHROMIUM}")
+  set_tests_properties(browser.replay PROPERTIES LABELS "browser;cli" TIMEOUT 600)
 endif()

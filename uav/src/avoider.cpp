@@ -162,6 +162,8 @@ AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const V
     if (w > heaviest) {
       heaviest = w;
       best.dominant = i;
+      best.rule_d = det.d;
+      best.rule_alpha = wrap_angle(alpha);
     }
   }
   if (total <= 0.0) return AvoidanceDecision{};
@@ -293,6 +295,8 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
     if (w > heaviest) {
       heaviest = w;
       out.dominant = g.first;
+      out.rule_d = g.d;
+      out.rule_alpha = wrap_angle(alpha);
     }
   }
   if (total <= 0.0) return AvoidanceDecision{};

@@ -67,6 +67,7 @@ std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector
     << "td.ok { color: #1b6e1b; }\n"
     << "img { max-width: 100%; height: auto; border: 1px solid #e3e3e3; }\n"
     << "p.note { color: #555; font-size: 0.9em; }\n"
+    << "p.links { font-size: 0.9em; margin: 0.3em 0 0; }\n"
     << "</style>\n</head>\n<body>\n<h1>" << title << "</h1>\n";
 
   std::size_t passing = 0;
@@ -102,9 +103,9 @@ std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector
     << " without collision, with clearance at least the safety radius, rejoined and arrived. "
        "Distances in feet, times in seconds.</p>\n";
   o << "<h2>Metrics</h2>\n<table>\n<thead><tr><th>run</th><th>model</th><th>collision</th>"
-    << "<th>min clearance / safety radius</th><th>cross-track RMS / max</th><th>path ratio</th>"
-    << "<th>time to rejoin</th><th>arrival</th><th>time avoiding</th><th>mode switches</th>"
-    << "</tr></thead>\n<tbody>\n"
+    << "<th>min clearance / safety radius (ft)</th><th>cross-track RMS / max (ft)</th>"
+    << "<th>path ratio</th><th>time to rejoin (s)</th><th>arrival (s)</th>"
+    << "<th>time avoiding (s)</th><th>mode switches</th></tr></thead>\n<tbody>\n"
     << rows.str() << "</tbody>\n</table>\n";
 
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -112,7 +113,11 @@ std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector
     o << "<section id=\"run-" << i << "\">\n<h2>" << escape(name) << "</h2>\n";
     if (!specs[i].description.empty()) o << "<p>" << escape(specs[i].description) << "</p>\n";
     o << "<img src=\"" << escape(url_encode(name + "/figure.svg")) << "\" alt=\"run figure of "
-      << escape(name) << "\">\n</section>\n";
+      << escape(name) << "\">\n<p class=\"links\"><a href=\""
+      << escape(url_encode(name + "/replay.html")) << "\">interactive replay</a> (time slider, "
+      << "rule tables) \xc2\xb7 <a href=\"" << escape(url_encode(name + "/trajectory.csv"))
+      << "\">trajectory.csv</a> \xc2\xb7 <a href=\"" << escape(url_encode(name + "/metrics.json"))
+      << "\">metrics.json</a></p>\n</section>\n";
   }
 
   if (!extra_figures.empty()) {

@@ -320,6 +320,10 @@ Result Simulation::run() {
       here.limits = spec_.tracker.limits;
       here.safety_radius = spec_.safety_radius;
       const AvoidanceDecision d = policy_->decide(here);
+      Sample& logged = result.samples.back();
+      logged.rule_d = d.rule_d;
+      logged.rule_alpha = d.rule_alpha;
+      logged.heading_change = d.valid ? d.heading_change : 0.0;
       if (d.valid) {
         last_avoid_speed = d.speed;
         u = saturate(avoid_command(spec_.autopilot, state, d, spec_.tracker.singular_radius),

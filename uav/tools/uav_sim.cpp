@@ -1,7 +1,7 @@
 // uav-sim: runs UAV scenarios and writes, per scenario, DIR/NAME/{trajectory.csv, metrics.json,
-// figure.svg}, plus DIR/index.html, and prints a metrics table. A bad scenario file is reported
-// and skipped; the others run. Every run folder is written complete under a temporary name and
-// then put in place, index.html last: a failure while writing leaves DIR as it was.
+// figure.svg, replay.html}, plus DIR/index.html, and prints a metrics table. A bad scenario file is
+// reported and skipped; the others run. Every run folder is written complete under a temporary name
+// and then put in place, index.html last: a failure while writing leaves DIR as it was.
 
 #include <cstdio>
 #include <exception>
@@ -34,7 +34,9 @@ const char* const k_usage_text =
     "       uav-sim battery [OPTIONS]   random layouts, three avoiders (uav-sim battery --help)\n"
     "\n"
     "Runs each scenario and writes DIR/NAME/trajectory.csv, DIR/NAME/metrics.json,\n"
-    "DIR/NAME/figure.svg and DIR/index.html (every figure and the metrics on one page),\n"
+    "DIR/NAME/figure.svg, DIR/NAME/replay.html (the interactive replay: a time slider\n"
+    "over the run, the avoider's rule tables shaded by firing strength) and\n"
+    "DIR/index.html (every figure and the metrics on one page, linking the replays),\n"
     "then prints a metrics table. NAME is the scenario's \"name\" (default: the file stem).\n"
     "\n"
     "  --out DIR      output directory (created if missing)\n"
@@ -163,7 +165,8 @@ Loaded load(const std::string& file, std::set<std::string>& names) {
 /// old run folder could not be removed afterwards (reported on stderr).
 bool write_outputs(const fs::path& out, const std::vector<uav::ScenarioSpec>& specs,
                    const std::vector<std::string>& csvs, const std::vector<std::string>& metrics,
-                   const std::vector<std::string>& figures, const std::string& index) {
+                   const std::vector<std::string>& figures, const std::vector<std::string>& replays,
+                   const std::string& index) {
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw uav::Error(out.string() + ": cannot create the directory: " + ec.message());
@@ -175,6 +178,7 @@ bool write_outputs(const fs::path& out, const std::vector<uav::ScenarioSpec>& sp
     fuzzynav::support::write_file(dir / "trajectory.csv", csvs[i]);
     fuzzynav::support::write_file(dir / "metrics.json", metrics[i]);
     fuzzynav::support::write_file(dir / "figure.svg", figures[i]);
+    fuzzynav::support::write_file(dir / "replay.html", replays[i]);
   }
   std::size_t committed = 0;
   try {
@@ -221,16 +225,19 @@ int run(const Arguments& a) {
   if (specs.empty()) return k_bad_input;  // nothing to run: nothing written
   // 2. Run and render in memory.
   std::vector<uav::Result> results;
-  std::vector<std::string> figures, csvs, metrics;
+  std::vector<std::string> figures, csvs, metrics, replays;
   for (std::size_t i = 0; i < sims.size(); ++i) {
     results.push_back(sims[i].run());
     figures.push_back(uav::render_run_svg(specs[i], sims[i].path(), results.back()));
     csvs.push_back(uav::trajectory_csv(results.back()));
     metrics.push_back(uav::metrics_json(specs[i], results.back()));
+    const auto* fuzzy_policy = dynamic_cast<const uav::Avoider*>(&sims[i].policy());
+    replays.push_back(uav::replay_html(specs[i], sims[i].path(), results.back(),
+                                       fuzzy_policy ? &fuzzy_policy->engine() : nullptr));
   }
   const std::string index = uav::index_html(specs, results, a.figures);
   // 3. Write.
-  const bool clean = write_outputs(fs::path(a.out), specs, csvs, metrics, figures, index);
+  const bool clean = write_outputs(fs::path(a.out), specs, csvs, metrics, figures, replays, index);
   if (!a.quiet) print_table(specs, results);
   if (bad_file || !clean) return k_bad_input;
   if (a.check) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <span>
 
@@ -16,6 +17,10 @@ struct AvoidanceDecision {
   double heading_change = 0.0;  ///< rad, positive = turn left, relative to Situation::course
   std::size_t dominant = 0;     ///< index into the detections of the one that weighed most
   bool valid = false;           ///< false when there were no detections or no usable answer
+  /// The rules' inputs for the dominant reading, as the rulebase saw them: d (ft) and alpha
+  /// (rad, after the side and frame choices). NaN for a policy without rules.
+  double rule_d = std::numeric_limits<double>::quiet_NaN();
+  double rule_alpha = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// How one detection looks in the frame of its obstacle: bearings measured from the UAV's

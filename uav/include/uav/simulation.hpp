@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -32,6 +33,14 @@ struct Sample {
   double cross_track = 0.0;    ///< signed distance to the path, ft, + left of travel
   double nearest = 0.0;        ///< smallest signed distance to any obstacle, ft (inf if none)
   std::size_t detections = 0;  ///< obstacles the sensor reported
+  /// Avoid mode: the rules' inputs d (ft) and alpha (rad) for the dominant reading
+  /// (AvoidanceDecision::rule_d, rule_alpha); NaN in the other modes, when nothing was in view
+  /// and for a policy without rules.
+  double rule_d = std::numeric_limits<double>::quiet_NaN();
+  double rule_alpha = std::numeric_limits<double>::quiet_NaN();
+  /// Avoid mode: the change of course the avoider commanded at this sample, rad, + left (0
+  /// while it holds the course with nothing in view); NaN in track and rejoin.
+  double heading_change = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The pose of an obstacle at a sample.
