@@ -2,8 +2,9 @@
 # Builds fuzzynav (Release) and runs the main job: the paper's UAV, flying every shipped
 # scenario in uav/scenarios/ (Figure 9 (a)-(e), a crossing obstacle, a hostile pursuer, a
 # field of obstacles) with `uav-sim`, into out/: per scenario out/NAME/{trajectory.csv,
-# metrics.json, figure.svg}, the avoider's control surfaces, and out/index.html, one page with
-# every figure and the metrics table (also printed here). Then a short tour of the `fuzzy` CLI
+# metrics.json, figure.svg, replay.html (the interactive replay)}, the avoider's control
+# surfaces, and out/index.html, one page with every figure, links to the replays and the
+# metrics table (also printed here). Then a short tour of the `fuzzy` CLI
 # on the example rulebases (check, eval, eval --csv, explain).
 set -euo pipefail
 
@@ -45,7 +46,7 @@ printf '$ uav-sim %s --out out --figure ... --check\n\n' "${scenarios[*]}"
 "$uav_sim" "${scenarios[@]}" --out out --check \
   --figure uav_avoidance_v.svg --figure uav_avoidance_dtheta.svg --figure tipper_tip.svg
 echo
-echo "figures: out/NAME/figure.svg; everything on one page: out/index.html"
+echo "figures: out/NAME/figure.svg; interactive replays: out/NAME/replay.html; everything on one page: out/index.html"
 
 banner "fuzzy check: every rulebase in rules/"
 shopt -s nullglob
