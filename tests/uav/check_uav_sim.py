@@ -49,7 +49,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for name in ("fig9a", "moving_crossing"):
         check(any(line.startswith(name + " ") for line in stdout.splitlines()),
               f"table has no row for {name}")
-        for f in ("trajectory.csv", "metrics.json", "figure.svg"):
+        for f in ("trajectory.csv", "metrics.json", "figure.svg", "replay.html"):
             check(os.path.isfile(os.path.join(out, name, f)), f"missing {name}/{f}")
         with open(os.path.join(out, name, "trajectory.csv")) as f:
             rows = list(csv.reader(f))
@@ -76,6 +76,9 @@ with tempfile.TemporaryDirectory() as tmp:
         page = f.read()
     check("fig9a/figure.svg" in page and "moving_crossing/figure.svg" in page,
           "index.html lacks a figure")
+    for name in ("fig9a", "moving_crossing"):
+        for f in ("replay.html", "trajectory.csv", "metrics.json"):
+            check(f'<a href="{name}/{f}">' in page, f"index.html does not link {name}/{f}")
 
     # A bad file among good ones (issue #13): reported with its name, the others still run
     # and are written, exit 1 at the end; 1 wins over a failed --check.

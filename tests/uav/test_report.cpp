@@ -649,6 +649,14 @@ TEST(IndexHtml, TableSectionsImagesAndEscaping) {
   EXPECT_NE(html.find("<img src=\"a%3Cb%26c/figure.svg\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"surfaces/speed.svg\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"turn.svg\""), std::string::npos);
+  // Each run links its replay and its data, the name percent-encoded.
+  for (const std::string file : {"replay.html", "trajectory.csv", "metrics.json"}) {
+    EXPECT_NE(html.find("<a href=\"demo/" + file + "\">"), std::string::npos) << file;
+    EXPECT_NE(html.find("<a href=\"a%3Cb%26c/" + file + "\">"), std::string::npos) << file;
+  }
+  // Units in the table header.
+  EXPECT_NE(html.find("<th>min clearance / safety radius (ft)</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>time to rejoin (s)</th>"), std::string::npos);
   EXPECT_NE(html.find("Control surfaces"), std::string::npos);
   EXPECT_NE(html.find(">demo<"), std::string::npos);
   EXPECT_NE(html.find("a&lt;b&amp;c"), std::string::npos);
