@@ -227,6 +227,35 @@ TEST(RunSvg, IsWellFormedXmlWithNoNonFiniteNumbers) {
   }
 }
 
+// Samples every 0.5 s over 50 s: the 1-2-5 step nearest above 50 / 6 is 10 s, so marks at
+// 10, 20, 30 and 40 s (samples 20, 40, 60, 80) on the track and on the moving triangle's
+// trail (at its vertex mean), none on the static circle.
+TEST(RunSvg, TimeMarksOnTheTrackAndTheMoversTrail) {
+  const std::string svg = uav::render_run_svg(demo_spec(), demo_path(), demo_result());
+  const Affine f = affine_of(svg);
+  const auto circles = elements(svg, "circle");
+  const auto uav_marks = with_class(circles, "time-tick");
+  const auto mover_marks = with_class(circles, "obstacle-time-tick");
+  ASSERT_EQ(uav_marks.size(), 4u);
+  ASSERT_EQ(mover_marks.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t i = 20 * (k + 1);
+    EXPECT_EQ(attr(uav_marks[k], "data-t"), std::to_string(10 * (k + 1)));
+    const Vec2 u = f.map({sample_x(i), sample_y(i)});
+    EXPECT_NEAR(std::stod(attr(uav_marks[k], "cx")), u.x(), 0.02) << k;
+    EXPECT_NEAR(std::stod(attr(uav_marks[k], "cy")), u.y(), 0.02) << k;
+    // The triangle (600, y), (600, y + 40), (580, y): vertex mean (593.33, y + 13.33).
+    const Vec2 m = f.map({(600.0 + 600.0 + 580.0) / 3.0, triangle_y(i) + 40.0 / 3.0});
+    EXPECT_NEAR(std::stod(attr(mover_marks[k], "cx")), m.x(), 0.02) << k;
+    EXPECT_NEAR(std::stod(attr(mover_marks[k], "cy")), m.y(), 0.02) << k;
+  }
+  for (const char* label :
+       {">10 s</text>", ">40 s</text>", ">every 10 s<", ">moving obstacle at start<"}) {
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
+  EXPECT_EQ(svg.find(">50 s</text>"), std::string::npos);  // not at the end
+}
+
 TEST(RunSvg, OnePolylinePerModeRunInItsColour) {
   const std::string svg = uav::render_run_svg(demo_spec(), demo_path(), demo_result());
   const auto polylines = elements(svg, "polyline");
@@ -336,9 +365,14 @@ TEST(RunSvg, ObstaclesRotatedTranslatedWithGhostsAndTrail) {
     }
   };
   const auto polygons = elements(svg, "polygon");
-  const auto first = with_class(polygons, "obstacle");
+  // The mover's start pose hollow and dashed (it is not a second obstacle).
+  EXPECT_TRUE(with_class(polygons, "obstacle").empty());
+  const auto first = with_class(polygons, "obstacle-start");
   ASSERT_EQ(first.size(), 1u);
   expect_polygon(first[0], triangle_at(-150.0));
+  EXPECT_EQ(attr(first[0], "fill-opacity"), "0");
+  EXPECT_NE(svg.find("<g stroke-dasharray=\"3 2\"><polygon class=\"obstacle-start\""),
+            std::string::npos);
   const auto last = with_class(polygons, "obstacle-final");
   ASSERT_EQ(last.size(), 1u);
   expect_polygon(last[0], triangle_at(triangle_y(100)));

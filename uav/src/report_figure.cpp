@@ -267,7 +267,7 @@ std::vector<std::size_t> sensor_instants(const Result& result, int count) {
 }
 
 struct LegendEntry {
-  enum class Kind { line, patch, circle_marker, square_marker, cross_marker };
+  enum class Kind { line, patch, circle_marker, square_marker, cross_marker, tick_marker };
   Kind kind = Kind::line;
   std::string label;
   std::string colour;
@@ -295,6 +295,10 @@ void draw_swatch(std::ostringstream& o, const LegendEntry& e, double x, double y
     case Kind::square_marker:
       o << "<rect x=\"" << px(x + 8) << "\" y=\"" << px(y - 4)
         << "\" width=\"8\" height=\"8\" fill=\"#222222\"/>\n";
+      break;
+    case Kind::tick_marker:
+      o << "<circle cx=\"" << px(x + 12) << "\" cy=\"" << px(y)
+        << "\" r=\"2.6\" fill=\"#ffffff\" stroke=\"#222222\" stroke-width=\"1.2\"/>\n";
       break;
     case Kind::cross_marker:
       o << "<path d=\"M" << px(x + 7) << ',' << px(y - 5) << " L" << px(x + 17) << ',' << px(y + 5)
@@ -364,6 +368,7 @@ struct Figure {
                     const char* stroke = k_obstacle_edge) const;
   void draw_obstacles(std::ostringstream& o) const;
   void draw_closest_approaches(std::ostringstream& o) const;
+  void draw_time_ticks(std::ostringstream& o) const;
   void draw_planned_path(std::ostringstream& o) const;
   void draw_track(std::ostringstream& o) const;
   void draw_markers(std::ostringstream& o) const;
@@ -387,6 +392,8 @@ struct Figure {
   double fov = 0.0;
   bool full_disc = false;
   std::vector<std::size_t> footprints;
+  double tick_step = 0.0;                 // s between time marks (0: none)
+  std::vector<std::size_t> tick_samples;  // the samples marked
   // set_limits()
   double xspan = 2.0, yspan = 2.0, xmin = -1.0, xmax = 1.0, ymin = -1.0, ymax = 1.0;
   // lay_out()
@@ -431,6 +438,7 @@ std::string Figure::svg() const {
   draw_closest_approaches(o);
   draw_planned_path(o);
   draw_track(o);
+  draw_time_ticks(o);
   draw_markers(o);
   o << "</g>\n";
   draw_axes(o);
@@ -452,6 +460,24 @@ void Figure::gather() {
   fov = std::clamp(finite_or(spec.sensor.field_of_view, 0.0), 0.0, 2.0 * k_pi);
   full_disc = fov >= 2.0 * k_pi - 1e-9;
   if (range > 0.0 && fov > 0.0) footprints = sensor_instants(result, options.sensor_snapshots);
+  // Time marks at multiples of a 1-2-5 step giving about six over the run, the same instants
+  // on the UAV's track and on every moving obstacle's trail; none at the start or the end.
+  if (samples.size() >= 2 && std::isfinite(samples.back().t - samples.front().t) &&
+      samples.back().t > samples.front().t) {
+    const double t0 = samples.front().t;
+    const double t1 = samples.back().t;
+    tick_step = nice_step((t1 - t0) / 6.0);
+    std::size_t k = 0;
+    for (double T = (std::floor(t0 / tick_step) + 1.0) * tick_step; T < t1 - 1e-9 * tick_step;
+         T += tick_step) {
+      while (k + 1 < samples.size() && samples[k + 1].t <= T + 1e-9 * tick_step) ++k;
+      // The sample nearest T.
+      const std::size_t at =
+          k + 1 < samples.size() && samples[k + 1].t - T < T - samples[k].t ? k + 1 : k;
+      if (tick_samples.empty() || tick_samples.back() != at) tick_samples.push_back(at);
+      if (tick_samples.size() > 40) break;
+    }
+  }
 }
 
 Box Figure::extent() const {
@@ -558,6 +584,10 @@ void Figure::build_legend() {
     }
   }
   if (any_moving) {
+    legend.push_back({Kind::patch, "moving obstacle at start",
+                      std::string("fill=\"none\" stroke=\"") + k_obstacle_edge +
+                          "\" stroke-width=\"1.2\" stroke-dasharray=\"3 2\"",
+                      "", 1.0});
     legend.push_back({Kind::line, "obstacle trail", k_obstacle_edge, "5 4", 1.2});
     legend.push_back({Kind::line, "at closest approach", k_closest_colour, "", 1.6});
   }
@@ -567,6 +597,10 @@ void Figure::build_legend() {
                           "\" fill-opacity=\"0.15\" stroke=\"" + k_sensor_colour +
                           "\" stroke-opacity=\"0.6\" stroke-width=\"0.8\"",
                       "", 1.0});
+  }
+  if (!tick_samples.empty()) {
+    legend.push_back(
+        {Kind::tick_marker, "every " + tick_label(tick_step, tick_step) + " s", "", "", 1.0});
   }
   if (!samples.empty()) {
     legend.push_back({Kind::circle_marker, "start", "", "", 1.0});
@@ -755,8 +789,17 @@ void Figure::draw_obstacles(std::ostringstream& o) const {
       draw_outline(o, i, poses[i][static_cast<std::size_t>(std::lround(at))], "ghost", 0.12, 0.35);
     }
   }
-  for (std::size_t i = 0; i < n_obstacles; ++i)
-    draw_outline(o, i, poses[i].front(), "obstacle", 0.85, 1.0);
+  // A moving obstacle's start pose is hollow and dashed, so that it does not look like a
+  // second obstacle.
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
+    if (moving[i]) {
+      o << "<g stroke-dasharray=\"3 2\">";
+      draw_outline(o, i, poses[i].front(), "obstacle-start", 0.0, 0.9);
+      o << "</g>\n";
+    } else {
+      draw_outline(o, i, poses[i].front(), "obstacle", 0.85, 1.0);
+    }
+  }
   for (std::size_t i = 0; i < n_obstacles; ++i) {
     if (moving[i]) draw_outline(o, i, poses[i].back(), "obstacle-final", 0.45, 0.8);
   }
@@ -812,6 +855,58 @@ void Figure::draw_closest_approaches(std::ostringstream& o) const {
     }
     o << "</g>\n";
   }
+}
+
+// Where obstacle `i` is drawn at sample k: a circle's centre, a polygon's vertex mean.
+Vec2 obstacle_mark(const ShapeSpec& shape, const ObstaclePose& pose) {
+  const auto* poly = std::get_if<PolygonShape>(&shape);
+  if (poly == nullptr || poly->vertices.empty()) return pose.position;
+  Vec2 sum = Vec2::Zero();
+  for (const Vec2& v : world_polygon(*poly, pose)) sum += v;
+  return sum / static_cast<double>(poly->vertices.size());
+}
+
+void Figure::draw_time_ticks(std::ostringstream& o) const {
+  if (tick_samples.empty()) return;
+  // A mark and its time, the label beside the mark, to the left of the direction of travel.
+  auto mark = [&](const Vec2& p, const Vec2& dir, const char* stroke, const char* cls,
+                  std::size_t k) {
+    if (!finite(p)) return;
+    const double x = f.x(p.x());
+    const double y = f.y(p.y());
+    const double n = dir.norm();
+    const Vec2 u = n > 0.0 && std::isfinite(n) ? Vec2(dir / n) : Vec2(1.0, 0.0);
+    // Left of travel in the data is (-uy, ux); the page's y points down.
+    const double lx = x - 9.0 * u.y();
+    const double ly = y - 9.0 * u.x();
+    o << "<circle class=\"" << cls << "\" data-t=\"" << px(samples[k].t) << "\" cx=\"" << px(x)
+      << "\" cy=\"" << px(y) << "\" r=\"2.6\" fill=\"#ffffff\" stroke=\"" << stroke
+      << "\" stroke-width=\"1.2\"/>\n<text class=\"" << cls << "-label\" x=\"" << px(lx)
+      << "\" y=\"" << px(ly + 3.0) << "\" text-anchor=\""
+      << (u.y() > 0.3    ? "end"
+          : u.y() < -0.3 ? "start"
+                         : "middle")
+      << "\" font-size=\"9\" fill=\"" << stroke << "\">" << tick_label(samples[k].t, tick_step)
+      << " s</text>\n";
+  };
+  o << "<g class=\"time-ticks\">\n";
+  for (const std::size_t k : tick_samples) {
+    const std::size_t next = std::min(k + 1, samples.size() - 1);
+    const std::size_t prev = next == k && k > 0 ? k - 1 : k;
+    mark(samples[k].position, samples[next].position - samples[prev].position, "#222222",
+         "time-tick", k);
+  }
+  for (std::size_t i = 0; i < n_obstacles; ++i) {
+    if (!moving[i] || poses[i].size() != samples.size()) continue;
+    const ShapeSpec& shape = spec.obstacles[i].shape;
+    for (const std::size_t k : tick_samples) {
+      const std::size_t next = std::min(k + 1, samples.size() - 1);
+      const std::size_t prev = next == k && k > 0 ? k - 1 : k;
+      mark(obstacle_mark(shape, poses[i][k]), poses[i][next].position - poses[i][prev].position,
+           k_obstacle_edge, "obstacle-time-tick", k);
+    }
+  }
+  o << "</g>\n";
 }
 
 void Figure::draw_planned_path(std::ostringstream& o) const {
