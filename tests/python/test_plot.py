@@ -1,9 +1,11 @@
 """fuzzynav.plot: each function returns a matplotlib Figure holding what it drew (Agg backend)."""
 
 import json
+import math
 import os
 import re
 import subprocess
+import warnings
 
 import matplotlib
 import numpy as np
@@ -118,3 +120,90 @@ def test_replay_shows_the_rules_flown(tmp_path):
     assert pickle.loads(pickle.dumps(r)).replay_html() == html
     with pytest.raises(TypeError):
         fz.plot.replay(r)  # the path is required
+
+
+def test_terms_singletons_are_labelled_stems():
+    from conftest import RULES_DIR
+    engine = fz.Engine.load(RULES_DIR / "uav_avoidance.json")
+    dtheta = engine.outputs[1]
+    fig = fz.plot.terms(dtheta)
+    ax = fig.axes[0]
+    stems = ax.collections
+    assert len(stems) == 7
+    colours = {tuple(np.round(c.get_colors()[0], 6)) for c in stems}
+    assert len(colours) == 7  # one colour per singleton
+    # Each stem at its singleton value (pi/12 steps) and labelled with its name.
+    values = sorted(float(c.get_segments()[0][0][0]) for c in stems)
+    np.testing.assert_allclose(values, [k * math.pi / 12 for k in (-3, -2, -1, 0, 1, 2, 3)],
+                               atol=1e-12)
+    names = [t.get_text() for t in ax.texts]
+    assert names == ["NL", "NM", "NS", "O", "PS", "PM", "PL"]
+    # The stems at the range's ends (+-pi/4) are inside the frame, not on it.
+    lo, hi = ax.get_xlim()
+    assert lo < -math.pi / 4 and hi > math.pi / 4
+
+
+def test_terms_of_linear_outputs_write_their_formulas():
+    from conftest import RULES_DIR
+    engine = fz.Engine.load(RULES_DIR / "tsk_first_order.json")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no "no artists with labels" or empty-axes warning
+        fig = fz.plot.terms(engine.outputs[0], inputs=engine.input_names)
+        fig.savefig(__import__("io").BytesIO(), format="png")
+    ax = fig.axes[0]
+    assert not ax.axison  # no empty axes
+    text = ax.texts[0].get_text().splitlines()
+    # rules/tsk_first_order.json: coast [0.5, 1.0, 5], accelerate [2.5, 3.0, 60].
+    assert text[0] == "coast = 0.5\u00b7speed_error + grade + 5"
+    assert text[-1] == "accelerate = 2.5\u00b7speed_error + 3\u00b7grade + 60"
+
+
+def _inside(fig, artist):
+    renderer = fig.canvas.get_renderer()
+    box = artist.get_window_extent(renderer)
+    whole = fig.bbox
+    return (box.x0 >= whole.x0 - 0.5 and box.y0 >= whole.y0 - 0.5 and box.x1 <= whole.x1 + 0.5
+            and box.y1 <= whole.y1 + 0.5)
+
+
+def test_saved_figures_keep_their_labels(tipper):
+    """savefig without bbox_inches keeps every axis label inside the figure (constrained
+    layout), the 3-D surface's z label included."""
+    import io
+    r = fz.uav.Scenario.load(fz.uav.scenario_path("fig9a")).run()
+    figures = [fz.plot.run(r), fz.plot.terms(tipper.inputs[0]),
+               fz.plot.surface(tipper, "service", "food", "tip", num=11)]
+    for fig in figures:
+        assert fig.get_layout_engine() is not None
+        fig.savefig(io.BytesIO(), format="png")
+        ax = fig.axes[0]
+        assert _inside(fig, ax.xaxis.label) and _inside(fig, ax.yaxis.label)
+    fig3 = fz.plot.surface(tipper, "service", "food", "tip", num=11, kind="3d")
+    fig3.savefig(io.BytesIO(), format="png")
+    ax3 = fig3.axes[0]
+    for label in (ax3.xaxis.label, ax3.yaxis.label, ax3.zaxis.label):
+        assert _inside(fig3, label), label.get_text()
+
+
+def test_run_figure_marks_the_movers_start_times_and_closest_approach():
+    r = fz.uav.Scenario.load(fz.uav.scenario_path("moving_crossing")).run()
+    fig = fz.plot.run(r)
+    ax = fig.axes[0]
+    lines = {line.get_label(): line for line in ax.get_lines()}
+    start = lines["moving obstacle at start"]
+    assert start.get_linestyle() == "--"
+    # uav/scenarios/moving_crossing.json: a circle of radius 35 from (1000, 500) at (0, -30)
+    # ft/s. Its closest approach, computed here from that motion and the UAV's track:
+    cx, cy = 1000.0, 500.0 - 30.0 * r.t
+    k = int(np.argmin(np.hypot(r.x - cx, r.y - cy) - 35.0))
+    approach = [line for line in ax.get_lines()
+                if line.get_color() == "tab:orange" and len(line.get_xdata()) == 2]
+    assert len(approach) == 1
+    np.testing.assert_allclose(approach[0].get_xdata(), [cx, r.x[k]], atol=1e-9)
+    np.testing.assert_allclose(approach[0].get_ydata(), [cy[k], r.y[k]], atol=1e-9)
+    # Time marks: the 1-2-5 step above a sixth of the run's 33.48 s is 10 s: 10, 20 and 30 s,
+    # on both tracks.
+    assert r.t[-1] == pytest.approx(33.48)
+    texts = [t.get_text() for t in ax.texts]
+    assert sorted(texts) == sorted(["10 s", "20 s", "30 s"] * 2)
+    assert "every 10 s" in lines
