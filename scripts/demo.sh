@@ -32,19 +32,23 @@ cmake --build --preset release -j"$jobs"
 fuzzy=build/release/fuzzy/tools/fuzzy
 uav_sim=build/release/uav/tools/uav-sim
 
-banner "fuzzy surface: the avoider's control surfaces (and the tipper's) as SVG in out/"
+banner "fuzzy surface: the avoider's control surfaces as SVG in out/"
 mkdir -p out
 for output in v dtheta; do
   fz surface rules/uav_avoidance.json --x d --y alpha --output "$output" \
     --svg "out/uav_avoidance_${output}.svg"
 done
-fz surface rules/tipper.json --x service --y food --output tip --svg out/tipper_tip.svg
 
 banner "uav-sim: every scenario in uav/scenarios/ into out/"
 scenarios=(uav/scenarios/*.json)
-printf '$ uav-sim %s --out out --figure ... --check\n\n' "${scenarios[*]}"
+printf '$ uav-sim %s --out out --figure ... --caption ... --check\n\n' "${scenarios[*]}"
 "$uav_sim" "${scenarios[@]}" --out out --check \
-  --figure uav_avoidance_v.svg --figure uav_avoidance_dtheta.svg --figure tipper_tip.svg
+  --figure uav_avoidance_v.svg --caption "Table 1 as a surface: the speed v (ft/s) the \
+avoider's rules command for an obstacle point at distance d (ft) and bearing alpha (rad, \
++ left of the course); 60 ft/s is the cruise speed, the slow-downs are near and ahead." \
+  --figure uav_avoidance_dtheta.svg --caption "Table 2 as a surface: the heading change \
+dtheta (rad, + left) the rules command for the same d and alpha, before the turn gain; an \
+obstacle ahead on the left (alpha > 0) turns the UAV right, on the right turns it left."
 echo
 echo "figures: out/NAME/figure.svg; interactive replays: out/NAME/replay.html; everything on one page: out/index.html"
 
@@ -56,7 +60,8 @@ for rulebase in rules/*.json; do
 done
 
 if [ -f rules/tipper.json ]; then
-  banner "fuzzy eval / explain: rules/tipper.json"
+  banner "fuzzy eval / explain / surface: rules/tipper.json"
+  fz surface rules/tipper.json --x service --y food --output tip --svg out/tipper_tip.svg
   fz eval rules/tipper.json service=3 food=8
   fz eval rules/tipper.json service=9.5 food=2
   fz explain rules/tipper.json service=3 food=8

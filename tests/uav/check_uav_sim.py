@@ -231,9 +231,21 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 3, f"--check on a collision: exit {rc}")
     check(" YES " in stdout and " NO" in stdout, f"--check table: {stdout!r}")
 
+    # --caption describes the --figure before it; a figure without one is captioned by its path.
+    out_cap = os.path.join(tmp, "out_cap")
+    rc, _, stderr = run(scenario("fig9a"), "--out", out_cap, "--quiet", "--figure", "a.svg",
+                        "--caption", "speed <v>", "--figure", "b.svg")
+    check(rc == 0, f"--caption: exit {rc}, {stderr!r}")
+    page = open(os.path.join(out_cap, "index.html")).read()
+    check("<figcaption>speed &lt;v&gt;</figcaption>" in page and
+          "<figcaption>b.svg</figcaption>" in page, "--caption: the captions in index.html")
+
     # Usage errors.
     for args in ([], [scenario("fig9a")], [scenario("fig9a"), "--out"],
-                 [scenario("fig9a"), "--out", out, "--bogus"]):
+                 [scenario("fig9a"), "--out", out, "--bogus"],
+                 [scenario("fig9a"), "--out", out, "--caption", "x"],
+                 [scenario("fig9a"), "--out", out, "--figure", "a.svg", "--caption", "x",
+                  "--caption", "y"]):
         rc, _, stderr = run(*args)
         check(rc == 2 and "usage:" in stderr, f"usage {args}: exit {rc}")
     rc, stdout, _ = run("--help")

@@ -675,7 +675,9 @@ TEST(IndexHtml, TableSectionsImagesAndEscaping) {
   rb.name = b.name;
   rb.metrics.collision = true;
   rb.metrics.min_clearance = -2.0;
-  const std::string html = uav::index_html({a, b}, {ra, rb}, {"surfaces/speed.svg", "turn.svg"});
+  const std::string html =
+      uav::index_html({a, b}, {ra, rb},
+                      {{"surfaces/speed.svg", "Table 1 as a surface: v <ft/s>"}, {"turn.svg", ""}});
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("fuzzynav \xe2\x80\x94 UAV path tracking and obstacle avoidance"),
             std::string::npos);
@@ -683,6 +685,13 @@ TEST(IndexHtml, TableSectionsImagesAndEscaping) {
   EXPECT_NE(html.find("<img src=\"a%3Cb%26c/figure.svg\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"surfaces/speed.svg\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"turn.svg\""), std::string::npos);
+  // Captions: the one given (escaped), else the path.
+  EXPECT_NE(html.find("<figcaption>Table 1 as a surface: v &lt;ft/s&gt;</figcaption>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<figcaption>turn.svg</figcaption>"), std::string::npos);
+  // The description once: as the figure's text (the figure shows it), not again as a paragraph.
+  EXPECT_NE(html.find("alt=\"run figure of demo: " + a.description + "\""), std::string::npos);
+  EXPECT_EQ(html.find("<p>" + a.description), std::string::npos);
   // Each run links its replay and its data, the name percent-encoded.
   for (const std::string file : {"replay.html", "trajectory.csv", "metrics.json"}) {
     EXPECT_NE(html.find("<a href=\"demo/" + file + "\">"), std::string::npos) << file;

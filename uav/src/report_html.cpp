@@ -42,7 +42,7 @@ std::string url_encode(std::string_view s) {
 // ---- HTML -------------------------------------------------------------------------------
 
 std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector<Result>& results,
-                       const std::vector<std::string>& extra_figures) {
+                       const std::vector<IndexFigure>& extra_figures) {
   if (specs.size() != results.size()) {
     throw Error("index_html: " + std::to_string(specs.size()) + " scenario specs but " +
                 std::to_string(results.size()) + " results");
@@ -111,10 +111,12 @@ std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector
   for (std::size_t i = 0; i < results.size(); ++i) {
     const std::string name = specs[i].name.empty() ? results[i].name : specs[i].name;
     o << "<section id=\"run-" << i << "\">\n<h2>" << escape(name) << "</h2>\n";
-    if (!specs[i].description.empty()) o << "<p>" << escape(specs[i].description) << "</p>\n";
+    // The figure shows the description under its title: here it is only the image's text.
     o << "<img src=\"" << escape(url_encode(name + "/figure.svg")) << "\" alt=\"run figure of "
-      << escape(name) << "\">\n<p class=\"links\"><a href=\""
-      << escape(url_encode(name + "/replay.html")) << "\">interactive replay</a> (time slider, "
+      << escape(name)
+      << (specs[i].description.empty() ? std::string() : ": " + escape(specs[i].description))
+      << "\">\n<p class=\"links\"><a href=\"" << escape(url_encode(name + "/replay.html"))
+      << "\">interactive replay</a> (time slider, "
       << "rule tables) \xc2\xb7 <a href=\"" << escape(url_encode(name + "/trajectory.csv"))
       << "\">trajectory.csv</a> \xc2\xb7 <a href=\"" << escape(url_encode(name + "/metrics.json"))
       << "\">metrics.json</a></p>\n</section>\n";
@@ -122,9 +124,10 @@ std::string index_html(const std::vector<ScenarioSpec>& specs, const std::vector
 
   if (!extra_figures.empty()) {
     o << "<section id=\"control-surfaces\">\n<h2>Control surfaces</h2>\n";
-    for (const std::string& fig : extra_figures) {
-      o << "<figure><img src=\"" << escape(url_encode(fig)) << "\" alt=\"" << escape(fig)
-        << "\"><figcaption>" << escape(fig) << "</figcaption></figure>\n";
+    for (const IndexFigure& fig : extra_figures) {
+      const std::string& caption = fig.caption.empty() ? fig.path : fig.caption;
+      o << "<figure><img src=\"" << escape(url_encode(fig.path)) << "\" alt=\"" << escape(caption)
+        << "\"><figcaption>" << escape(caption) << "</figcaption></figure>\n";
     }
     o << "</section>\n";
   }

@@ -30,7 +30,8 @@ constexpr int k_usage = 2;
 constexpr int k_check_failed = 3;
 
 const char* const k_usage_text =
-    "usage: uav-sim SCENARIO.json... --out DIR [--figure SVG]... [--check] [--quiet]\n"
+    "usage: uav-sim SCENARIO.json... --out DIR [--figure SVG [--caption TEXT]]... [--check]\n"
+    "               [--quiet]\n"
     "       uav-sim battery [OPTIONS]   random layouts, three avoiders (uav-sim battery --help)\n"
     "\n"
     "Runs each scenario and writes DIR/NAME/trajectory.csv, DIR/NAME/metrics.json,\n"
@@ -42,6 +43,7 @@ const char* const k_usage_text =
     "  --out DIR      output directory (created if missing)\n"
     "  --figure SVG   an extra figure for index.html, a path relative to DIR (repeatable),\n"
     "                 e.g. control surfaces written by `fuzzy surface`\n"
+    "  --caption TEXT what the --figure before it shows (default: its path)\n"
     "  --check        exit 3 unless every run is collision-free, keeps its safety radius,\n"
     "                 arrives and rejoins its path after every avoidance\n"
     "  --quiet        no table on stdout\n"
@@ -71,7 +73,7 @@ struct UsageError : std::runtime_error {
 struct Arguments {
   std::vector<std::string> scenarios;
   std::string out;
-  std::vector<std::string> figures;
+  std::vector<uav::IndexFigure> figures;
   bool check = false;
   bool quiet = false;
 };
@@ -89,7 +91,12 @@ Arguments parse(int argc, char** argv) {
       a.out = value("--out");
       have_out = true;
     } else if (arg == "--figure") {
-      a.figures.push_back(value("--figure"));
+      a.figures.push_back({value("--figure"), ""});
+    } else if (arg == "--caption") {
+      if (a.figures.empty() || !a.figures.back().caption.empty()) {
+        throw UsageError("--caption follows the --figure it describes (one caption each)");
+      }
+      a.figures.back().caption = value("--caption");
     } else if (arg == "--check") {
       a.check = true;
     } else if (arg == "--quiet") {

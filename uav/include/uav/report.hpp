@@ -58,11 +58,18 @@ struct ReplayOptions {
                                       const Result& result, const fuzzy::Engine* rules = nullptr,
                                       const ReplayOptions& options = {});
 
-/// One HTML page: a metrics table for all runs, each run's figure (as <img src="NAME/figure.svg">)
-/// with links to its replay (NAME/replay.html), trajectory.csv and metrics.json, and the extra
-/// SVG files given (control surfaces), paths relative to the page.
+/// An extra figure of the index page: a path relative to the page and what it shows.
+struct IndexFigure {
+  std::string path;
+  std::string caption;  ///< empty: the path is the caption
+};
+
+/// One HTML page: a metrics table for all runs (units in the header), each run's figure (as
+/// <img src="NAME/figure.svg">, which carries the scenario's description) with links to its
+/// replay (NAME/replay.html), trajectory.csv and metrics.json, and the extra SVG files given
+/// (control surfaces) with their captions, paths relative to the page.
 [[nodiscard]] std::string index_html(const std::vector<ScenarioSpec>& specs,
                                      const std::vector<Result>& results,
-                                     const std::vector<std::string>& extra_figures);
+                                     const std::vector<IndexFigure>& extra_figures);
 
 }  // namespace uav
