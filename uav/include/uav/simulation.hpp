@@ -34,12 +34,13 @@ struct Sample {
   double nearest = 0.0;        ///< smallest signed distance to any obstacle, ft (inf if none)
   std::size_t detections = 0;  ///< obstacles the sensor reported
   /// Avoid mode: the rules' inputs d (ft) and alpha (rad) for the dominant reading
-  /// (AvoidanceDecision::rule_d, rule_alpha); NaN in the other modes, when nothing was in view
-  /// and for a policy without rules.
+  /// (AvoidanceDecision::rule_d, rule_alpha); NaN in the other modes, when nothing was in view,
+  /// for a policy without rules and at the run's last sample (no command follows it).
   double rule_d = std::numeric_limits<double>::quiet_NaN();
   double rule_alpha = std::numeric_limits<double>::quiet_NaN();
   /// Avoid mode: the change of course the avoider commanded at this sample, rad, + left (0
-  /// while it holds the course with nothing in view); NaN in track and rejoin.
+  /// while it holds the course with nothing in view); NaN in track and rejoin and at the last
+  /// sample.
   double heading_change = std::numeric_limits<double>::quiet_NaN();
 };
 
