@@ -231,9 +231,14 @@ def main():
                     check(abs(lit.get(cid, -1) - s) < 2e-3,
                           f"t={t}: {cid} strength {lit.get(cid)}, expected {s:.4f}")
                 shown_d = dom.text.get("ro-d", "")
-                check(shown_d.strip() == f"{frames['d'][i]:.2f} ft",
+                check(shown_d.strip().endswith(" ft") and
+                      abs(float(shown_d.split()[0]) - frames["d"][i]) < 0.0051,
                       f"t={t}: d shown as {shown_d!r}, data {frames['d'][i]}")
                 check(len(dom.text.get("fired-rules", "")) > 0, f"t={t}: fired rules listed")
+                shown_v = dom.text.get("ro-out-0", "").strip()
+                check(shown_v.endswith(" ft/s") and
+                      abs(float(shown_v.split()[0]) - frames["out"][i][0]) < 0.0011,
+                      f"t={t}: the rules' v shown as {shown_v!r}, data {frames['out'][i][0]}")
         check(seen[first].by_id["uav"]["transform"] != seen[second].by_id["uav"]["transform"],
               "the slider moves the UAV")
         check(lit_cells(seen[first]).keys() != lit_cells(seen[second]).keys(),

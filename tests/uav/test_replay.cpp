@@ -194,6 +194,7 @@ TEST(ReplayPage, CellsCarryTheFiringStrengthOfTheirRule) {
   const double dtheta =
       (k_pf * 0.0 + 0.5 * (-k_pi / 6.0) + k_pf * (-k_pi / 12.0) + 0.5 * (-k_pi / 4.0)) / w;
   ASSERT_EQ(d["outputs"], nlohmann::json({"v", "dtheta"}));
+  EXPECT_EQ(d["units"], nlohmann::json({" ft/s", " rad"}));
   EXPECT_NEAR(d["frames"]["out"][60][0].get<double>(), v, 1e-4);
   EXPECT_NEAR(d["frames"]["out"][60][1].get<double>(), dtheta, 1e-4);
   // Track and rejoin frames: the rules did not act.

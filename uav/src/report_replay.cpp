@@ -95,6 +95,7 @@ struct RuleTables {
   json tables = json::array();
   std::vector<std::string> texts;
   std::vector<std::string> outputs;
+  std::vector<std::string> units;  // per output, with a leading space, or empty
   std::size_t d = 0, alpha = 0;
   bool usable = false;
 };
@@ -115,7 +116,11 @@ RuleTables rule_tables(const fuzzy::Engine& engine) {
     out.texts.push_back(ex.rules[r].text);
     index.emplace(std::make_pair(ex.rules[r].block, ex.rules[r].text), r);
   }
-  for (const fuzzy::OutputVariable& o : engine.spec().outputs) out.outputs.push_back(o.name);
+  for (const fuzzy::OutputVariable& o : engine.spec().outputs) {
+    out.outputs.push_back(o.name);
+    // The avoider's outputs (docs/uav.md); other outputs are shown without a unit.
+    out.units.emplace_back(o.name == "v" ? " ft/s" : o.name == "dtheta" ? " rad" : "");
+  }
   const std::vector<fuzzy::RuleBlock>& blocks = engine.spec().rule_blocks;
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     for (const fuzzy::RuleTable& table : blocks[b].tables) {
@@ -501,7 +506,7 @@ constexpr const char* k_script = R"js(
     setText("ro-turn", angle(turn));
     D.outputs.forEach(function (name, o) {
       var el = $("ro-out-" + o);
-      if (el) el.textContent = F.out[i] === null ? "\u2014" : num(F.out[i][o], 3);
+      if (el) el.textContent = F.out[i] === null ? "\u2014" : num(F.out[i][o], 3, D.units[o]);
     });
     lit.forEach(function (td) {
       td.classList.remove("fired");
@@ -663,6 +668,7 @@ std::string replay_html(const ScenarioSpec& spec, const Path& path, const Result
                {"obstacles", std::move(obstacles)},
                {"rules", tables.texts},
                {"outputs", tables.outputs},
+               {"units", tables.units},
                {"tables", tables.tables},
                {"frames",
                 {{"t", std::move(t)},
