@@ -49,7 +49,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for name in ("fig9a", "moving_crossing"):
         check(any(line.startswith(name + " ") for line in stdout.splitlines()),
               f"table has no row for {name}")
-        for f in ("trajectory.csv", "metrics.json", "figure.svg"):
+        for f in ("trajectory.csv", "metrics.json", "figure.svg", "replay.html"):
             check(os.path.isfile(os.path.join(out, name, f)), f"missing {name}/{f}")
         with open(os.path.join(out, name, "trajectory.csv")) as f:
             rows = list(csv.reader(f))
@@ -76,6 +76,9 @@ with tempfile.TemporaryDirectory() as tmp:
         page = f.read()
     check("fig9a/figure.svg" in page and "moving_crossing/figure.svg" in page,
           "index.html lacks a figure")
+    for name in ("fig9a", "moving_crossing"):
+        for f in ("replay.html", "trajectory.csv", "metrics.json"):
+            check(f'<a href="{name}/{f}">' in page, f"index.html does not link {name}/{f}")
 
     # A bad file among good ones (issue #13): reported with its name, the others still run
     # and are written, exit 1 at the end; 1 wins over a failed --check.
@@ -228,9 +231,21 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 3, f"--check on a collision: exit {rc}")
     check(" YES " in stdout and " NO" in stdout, f"--check table: {stdout!r}")
 
+    # --caption describes the --figure before it; a figure without one is captioned by its path.
+    out_cap = os.path.join(tmp, "out_cap")
+    rc, _, stderr = run(scenario("fig9a"), "--out", out_cap, "--quiet", "--figure", "a.svg",
+                        "--caption", "speed <v>", "--figure", "b.svg")
+    check(rc == 0, f"--caption: exit {rc}, {stderr!r}")
+    page = open(os.path.join(out_cap, "index.html")).read()
+    check("<figcaption>speed &lt;v&gt;</figcaption>" in page and
+          "<figcaption>b.svg</figcaption>" in page, "--caption: the captions in index.html")
+
     # Usage errors.
     for args in ([], [scenario("fig9a")], [scenario("fig9a"), "--out"],
-                 [scenario("fig9a"), "--out", out, "--bogus"]):
+                 [scenario("fig9a"), "--out", out, "--bogus"],
+                 [scenario("fig9a"), "--out", out, "--caption", "x"],
+                 [scenario("fig9a"), "--out", out, "--figure", "a.svg", "--caption", "x",
+                  "--caption", "y"]):
         rc, _, stderr = run(*args)
         check(rc == 2 and "usage:" in stderr, f"usage {args}: exit {rc}")
     rc, stdout, _ = run("--help")

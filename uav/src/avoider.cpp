@@ -180,6 +180,8 @@ AvoidanceDecision Avoider::decide(std::span<const Detection> detections, const V
     if (w > heaviest) {
       heaviest = w;
       best.dominant = i;
+      best.rule_d = det.d;
+      best.rule_alpha = wrap_angle(alpha);
     }
   }
   if (total <= 0.0) return AvoidanceDecision{};
@@ -330,6 +332,8 @@ AvoidanceDecision Avoider::decide(const Situation& here) {
     if (w > heaviest) {
       heaviest = w;
       out.dominant = g.first;
+      out.rule_d = g.d;
+      out.rule_alpha = wrap_angle(alpha);
     }
   }
   if (total <= 0.0) return AvoidanceDecision{};
