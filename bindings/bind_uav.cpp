@@ -131,44 +131,46 @@ auto param_keywords() {
       "head_on_band"_a = d.head_on_band, "weight_floor"_a = d.weight_floor,
       "escape_speed"_a = d.escape_speed, "aim"_a = std::string(uav::to_string(d.aim)),
       "gap_clearance"_a = d.gap_clearance, "side_hysteresis"_a = d.side_hysteresis,
-      "turn_gain"_a = d.turn_gain, "rejoin_look_ahead"_a = d.rejoin_look_ahead,
-      "rejoin_turn_rate"_a = d.rejoin_turn_rate);
+      "turn_gain"_a = d.turn_gain, "turn_limit_clearance"_a = d.turn_limit_clearance,
+      "rejoin_look_ahead"_a = d.rejoin_look_ahead, "rejoin_turn_rate"_a = d.rejoin_turn_rate);
 }
 
 /// A function of (first, the keywords of param_keywords()) that calls make(first, params).
 template <typename First, typename Make>
 auto with_params(Make make) {
-  return [make](First first, double engage_distance, double release_distance, double release_time,
-                double hold_distance, double head_on_band, double weight_floor, double escape_speed,
-                const std::string& aim, double gap_clearance, double side_hysteresis,
-                double turn_gain, double rejoin_look_ahead, double rejoin_turn_rate) {
-    uav::AvoiderParams p;
-    p.engage_distance = engage_distance;
-    p.release_distance = release_distance;
-    p.release_time = release_time;
-    p.hold_distance = hold_distance;
-    p.head_on_band = head_on_band;
-    p.weight_floor = weight_floor;
-    p.escape_speed = escape_speed;
-    p.aim = uav::parse_aim(aim);
-    p.gap_clearance = gap_clearance;
-    p.side_hysteresis = side_hysteresis;
-    p.turn_gain = turn_gain;
-    p.rejoin_look_ahead = rejoin_look_ahead;
-    p.rejoin_turn_rate = rejoin_turn_rate;
-    return make(std::move(first), p);
-  };
+  return
+      [make](First first, double engage_distance, double release_distance, double release_time,
+             double hold_distance, double head_on_band, double weight_floor, double escape_speed,
+             const std::string& aim, double gap_clearance, double side_hysteresis, double turn_gain,
+             double turn_limit_clearance, double rejoin_look_ahead, double rejoin_turn_rate) {
+        uav::AvoiderParams p;
+        p.engage_distance = engage_distance;
+        p.release_distance = release_distance;
+        p.release_time = release_time;
+        p.hold_distance = hold_distance;
+        p.head_on_band = head_on_band;
+        p.weight_floor = weight_floor;
+        p.escape_speed = escape_speed;
+        p.aim = uav::parse_aim(aim);
+        p.gap_clearance = gap_clearance;
+        p.side_hysteresis = side_hysteresis;
+        p.turn_gain = turn_gain;
+        p.turn_limit_clearance = turn_limit_clearance;
+        p.rejoin_look_ahead = rejoin_look_ahead;
+        p.rejoin_turn_rate = rejoin_turn_rate;
+        return make(std::move(first), p);
+      };
 }
 
 py::dict params_dict(const uav::AvoiderParams& p) {
-  return py::dict("engage_distance"_a = p.engage_distance,
-                  "release_distance"_a = p.release_distance, "release_time"_a = p.release_time,
-                  "hold_distance"_a = p.hold_distance, "head_on_band"_a = p.head_on_band,
-                  "weight_floor"_a = p.weight_floor, "escape_speed"_a = p.escape_speed,
-                  "aim"_a = std::string(uav::to_string(p.aim)), "gap_clearance"_a = p.gap_clearance,
-                  "side_hysteresis"_a = p.side_hysteresis, "turn_gain"_a = p.turn_gain,
-                  "rejoin_look_ahead"_a = p.rejoin_look_ahead,
-                  "rejoin_turn_rate"_a = p.rejoin_turn_rate);
+  return py::dict(
+      "engage_distance"_a = p.engage_distance, "release_distance"_a = p.release_distance,
+      "release_time"_a = p.release_time, "hold_distance"_a = p.hold_distance,
+      "head_on_band"_a = p.head_on_band, "weight_floor"_a = p.weight_floor,
+      "escape_speed"_a = p.escape_speed, "aim"_a = std::string(uav::to_string(p.aim)),
+      "gap_clearance"_a = p.gap_clearance, "side_hysteresis"_a = p.side_hysteresis,
+      "turn_gain"_a = p.turn_gain, "turn_limit_clearance"_a = p.turn_limit_clearance,
+      "rejoin_look_ahead"_a = p.rejoin_look_ahead, "rejoin_turn_rate"_a = p.rejoin_turn_rate);
 }
 
 constexpr const char* k_params_doc = R"doc(
@@ -195,6 +197,9 @@ side_hysteresis : float, optional
     silhouette: the other edge must be cheaper by this much turning to switch sides, rad.
 turn_gain : float, optional
     The rules' heading change is multiplied by this (>= 1) before saturation.
+turn_limit_clearance : float, optional
+    silhouette, no moving obstacle in view: turn no further than the edge of each group's
+    collision cone widened by this clearance, ft (0 = no limit; docs/uav.md, item 7).
 rejoin_look_ahead : float, optional
     After a hand-back, while no moving obstacle is in view, steer toward the path point this
     far ahead, ft (0 = the tracking law rejoins; docs/uav.md, "Arbitration").

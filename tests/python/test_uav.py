@@ -182,14 +182,15 @@ def test_avoider_takes_every_avoider_param():
     assert set(defaults) == {"engage_distance", "release_distance", "release_time",
                              "hold_distance", "head_on_band", "weight_floor", "escape_speed",
                              "aim", "gap_clearance", "side_hysteresis", "turn_gain",
-                             "rejoin_look_ahead", "rejoin_turn_rate"}
+                             "turn_limit_clearance", "rejoin_look_ahead", "rejoin_turn_rate"}
+    assert defaults["turn_limit_clearance"] == 50.0
     data = fz.uav.Scenario.load(fz.uav.scenario_path("fig9a")).to_dict()
     data.pop("avoider", None)
     assert fz.uav.Scenario.from_dict(data, base_dir=RULES_DIR).avoider_params == defaults
     given = dict(engage_distance=110.0, release_distance=130.0, release_time=0.5,
                  hold_distance=20.0, head_on_band=0.05, weight_floor=2.0, escape_speed=50.0,
                  aim="nearest", gap_clearance=30.0, side_hysteresis=0.2, turn_gain=1.5,
-                 rejoin_look_ahead=0.0, rejoin_turn_rate=1.0)
+                 turn_limit_clearance=0.0, rejoin_look_ahead=0.0, rejoin_turn_rate=1.0)
     avoider = fz.uav.Avoider.load(RULES_DIR / "uav_avoidance.json", **given)
     assert avoider.params == given
     engine = fz.Engine.load(RULES_DIR / "uav_avoidance.json")
@@ -208,6 +209,8 @@ def test_avoider_takes_every_avoider_param():
         fz.uav.Avoider(engine, turn_gain=0.5)
     with pytest.raises(fz.FuzzyError, match="rejoin_turn_rate"):
         fz.uav.Avoider(engine, rejoin_turn_rate=0.0)
+    with pytest.raises(fz.FuzzyError, match="turn_limit_clearance"):
+        fz.uav.Avoider(engine, turn_limit_clearance=-1.0)
     with pytest.raises(fz.FuzzyError, match="hold_distance"):
         fz.uav.Avoider(engine, hold_distance=-1.0)
 
