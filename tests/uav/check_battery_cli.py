@@ -32,6 +32,14 @@ for args, text in ((["battery", "--kind", "nope"], "unknown kind 'nope'"),
     check(text in r.stderr, f"{args}: stderr {r.stderr!r} lacks {text!r}")
 check(run("battery", "--help").returncode == 0, "--help exits 0")
 
+# Without --rulebase, from a directory that has no rules/: the build tree's uav-sim finds the
+# source tree's rulebase (a preset's build/release/uav/tools is four levels below it).
+with tempfile.TemporaryDirectory() as elsewhere:
+    r = subprocess.run([sim, "battery", "--count", "1", "--model", "unicycle", "--quiet"],
+                       capture_output=True, text=True, cwd=elsewhere)
+    check(r.returncode in (0, 3), f"battery without --rulebase from {elsewhere}: exit "
+          f"{r.returncode}: {r.stderr}")
+
 with tempfile.TemporaryDirectory() as out:
     # The potential field fails some static layouts: exit 3, failures written.
     r = run("battery", "--kind", "static", "--kind", "hostile", "--count", "6", "--avoider", "all",

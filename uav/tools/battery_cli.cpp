@@ -150,14 +150,16 @@ Options parse(int argc, char** argv) {
 }
 
 /// The default rulebase: beside the executable's installed share directory, or the source
-/// tree's rules/ (the build tree's tools sit two levels below the source).
+/// tree's rules/ (the build tree's tools sit three levels below the source in `cmake -B
+/// build`, four in a preset's build/NAME), or rules/ below the working directory.
 std::string default_rulebase(const char* argv0) {
   std::error_code ec;
   const fs::path exe = fs::canonical("/proc/self/exe", ec);
   const fs::path from = ec ? fs::path(argv0).parent_path() : exe.parent_path();
   for (const fs::path& candidate :
        {from / "../share/fuzzynav/rules/uav_avoidance.json",
-        from / "../../../rules/uav_avoidance.json", from / "../../rules/uav_avoidance.json",
+        from / "../../../../rules/uav_avoidance.json", from / "../../../rules/uav_avoidance.json",
+        from / "../../rules/uav_avoidance.json",
         fs::path("rules/uav_avoidance.json")}) {
     if (fs::is_regular_file(candidate, ec)) return fs::weakly_canonical(candidate, ec).string();
   }
