@@ -159,8 +159,7 @@ std::string default_rulebase(const char* argv0) {
   for (const fs::path& candidate :
        {from / "../share/fuzzynav/rules/uav_avoidance.json",
         from / "../../../../rules/uav_avoidance.json", from / "../../../rules/uav_avoidance.json",
-        from / "../../rules/uav_avoidance.json",
-        fs::path("rules/uav_avoidance.json")}) {
+        from / "../../rules/uav_avoidance.json", fs::path("rules/uav_avoidance.json")}) {
     if (fs::is_regular_file(candidate, ec)) return fs::weakly_canonical(candidate, ec).string();
   }
   throw std::runtime_error(

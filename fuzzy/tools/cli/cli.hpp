@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -114,6 +115,13 @@ fuzzy::Format parse_format(const std::string& option, const std::string& value,
 /// Handles --from, --to (when `to` is not null) and --exact at args[i]; true when it was one.
 bool parse_format_option(const std::vector<std::string>& args, std::size_t& i, Source& source,
                          std::optional<fuzzy::Format>* to, std::string_view usage);
+/// One of `valued` at args[i], as `NAME VALUE` or `NAME=VALUE`: stores the value in its target
+/// and returns true (i moved past a separate value); false when args[i] is none of them.
+/// @throws UsageError when NAME is the last argument.
+bool parse_valued_option(
+    const std::vector<std::string>& args, std::size_t& i,
+    std::span<const std::pair<std::string_view, std::optional<std::string>*>> valued,
+    std::string_view usage);
 /// The options every command but surface takes: -h/--help, --from, --exact, and
 /// --csv/--threads (`eval_options`) or --to (`convert_options`).
 Arguments parse_arguments(const std::vector<std::string>& args, std::string_view usage,

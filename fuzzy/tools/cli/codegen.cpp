@@ -76,23 +76,8 @@ CodegenArguments parse_codegen_arguments(const std::vector<std::string>& args) {
       continue;
     }
     if (parse_format_option(args, i, out.source, nullptr, k_codegen_usage)) continue;
-    bool matched = false;
-    for (const auto& [name, target] : valued) {
-      const std::string prefix = std::string(name) + "=";
-      if (a == name) {
-        if (i + 1 >= args.size()) {
-          throw UsageError("option " + std::string(name) + " needs a value", k_codegen_usage);
-        }
-        *target = args[++i];
-      } else if (a.rfind(prefix, 0) == 0) {
-        *target = a.substr(prefix.size());
-      } else {
-        continue;
-      }
-      matched = true;
-      break;
-    }
-    if (!matched) throw UsageError("unknown option '" + a + "'", k_codegen_usage);
+    if (parse_valued_option(args, i, valued, k_codegen_usage)) continue;
+    throw UsageError("unknown option '" + a + "'", k_codegen_usage);
   }
   return out;
 }

@@ -162,6 +162,28 @@ fuzzy::Format parse_format(const std::string& option, const std::string& value,
       "option " + option + " needs a format (json, fll, fis or fcl), got '" + value + "'", usage);
 }
 
+bool parse_valued_option(
+    const std::vector<std::string>& args, std::size_t& i,
+    std::span<const std::pair<std::string_view, std::optional<std::string>*>> valued,
+    std::string_view usage) {
+  const std::string& a = args[i];
+  for (const auto& [name, target] : valued) {
+    const std::string prefix = std::string(name) + "=";
+    if (a == name) {
+      if (i + 1 >= args.size()) {
+        throw UsageError("option " + std::string(name) + " needs a value", usage);
+      }
+      *target = args[++i];
+      return true;
+    }
+    if (a.rfind(prefix, 0) == 0) {
+      *target = a.substr(prefix.size());
+      return true;
+    }
+  }
+  return false;
+}
+
 bool parse_format_option(const std::vector<std::string>& args, std::size_t& i, Source& source,
                          std::optional<fuzzy::Format>* to, std::string_view usage) {
   const std::string& a = args[i];
