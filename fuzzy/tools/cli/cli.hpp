@@ -42,8 +42,8 @@ class InputError : public std::runtime_error {
 
 // ---------------------------------------------------------------- formatting
 
-/// Appends `v` with 17 significant digits (round-trips a double; printf's %.17g, which
-/// to_chars with a precision reproduces); nan/inf/-inf spelled as accepted back.
+/// Appends the shortest text that reads back as `v` exactly (std::to_chars: 0.3, 13.98550724637681,
+/// 1e+300); nan/inf/-inf spelled as accepted back.
 void append_full(std::string& out, double v);
 /// `append_full` as a string.
 std::string format_full(double v);

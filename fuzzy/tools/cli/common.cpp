@@ -28,9 +28,10 @@ void append_full(std::string& out, double v) {
   } else if (std::isinf(v)) {
     out += v > 0 ? "inf" : "-inf";
   } else {
+    // The shortest text that reads back as the same double (0.3, not 0.29999999999999999):
+    // exact for scripts, readable for people.
     std::array<char, 32> buf{};
-    const auto result =
-        std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
+    const auto result = std::to_chars(buf.data(), buf.data() + buf.size(), v);
     out.append(buf.data(), result.ptr);
   }
 }

@@ -30,7 +30,7 @@ const std::string_view k_surface_usage =
     "its name=value argument or, when none is given, at the midpoint of its range.\n"
     "\n"
     "With --csv: prints a header naming x, y and OUTPUT, then one x,y,value row per grid\n"
-    "point, x varying fastest, 17 significant digits (nan where no rule fires and the\n"
+    "point, x varying fastest, shortest exact numbers (nan where no rule fires and the\n"
     "output declares no default).\n"
     "With --svg PATH: writes a self-contained SVG control surface: a heat map (viridis\n"
     "colours, nan cells grey and hatched), axes with the input names and ranges, and a\n"
