@@ -168,7 +168,8 @@ Simulation::Simulation(Validated /*tag*/, ScenarioSpec spec,
       }()) {}
 
 Command Simulation::guard(const State& s, const Command& u,
-                          std::span<const Detection> detections) const {
+                          std::span<const Detection> detections,
+                          std::vector<CollisionCone>& cones) const {
   const Vec2 vel = velocity(s);
   // The change of course the command asks for: the unicycle's heading is its course; the
   // paper model settles at theta' = (b0 / b1)(theta_c - theta), moving along
@@ -187,22 +188,24 @@ Command Simulation::guard(const State& s, const Command& u,
     // edge widened by the clearance seen at that edge point's distance (a course at angle
     // beta off the line of sight to a point at distance r passes it at r sin beta). Inside one
     // (or a chain of overlapping ones), the nearer edge of their union is taken.
+    // Each near obstacle's cone once; the fixpoint below sweeps them until the union stops
+    // growing.
     const Vec2 here = position(s);
-    auto cone = [&](const Detection& d, double& a, double& b) {
-      if (!(d.d < spec_.avoider.engage_distance)) return false;
+    cones.clear();
+    for (const Detection& d : detections) {
+      if (!(d.d < spec_.avoider.engage_distance)) continue;
       const CollisionCone c = collision_cone(d, here, vel, now, spec_.avoider.gap_clearance);
-      a = c.right;
-      b = c.left;
-      return std::isfinite(a) && std::isfinite(b);
-    };
+      if (std::isfinite(c.right) && std::isfinite(c.left)) cones.push_back(c);
+    }
     double lo = wanted;
     double hi = wanted;
     bool blocked = false;
     for (bool grew = true; grew;) {
       grew = false;
-      for (const Detection& d : detections) {
-        double a = 0.0, b = 0.0;
-        if (!cone(d, a, b) || b < lo || a > hi || (a >= lo && b <= hi && blocked)) continue;
+      for (const CollisionCone& c : cones) {
+        const double a = c.right;
+        const double b = c.left;
+        if (b < lo || a > hi || (a >= lo && b <= hi && blocked)) continue;
         if (a < lo || b > hi || !blocked) {
           lo = std::min(lo, a);
           hi = std::max(hi, b);
@@ -258,6 +261,8 @@ Result Simulation::run() {
   State state = initial_state(spec_);
   std::vector<Detection> detections;
   detections.reserve(obstacles.size());
+  std::vector<CollisionCone> cones;  // the guard's scratch
+  cones.reserve(obstacles.size());
   double t_ref = 0.0;  // where on the path's timetable the reference is
   double last_avoid_speed = spec_.path.speed;
   double rejoin_course = 0.0;  // the look-ahead rejoin's course reference, slewed
@@ -355,9 +360,9 @@ Result Simulation::run() {
                 saturate(avoid_command(spec_.autopilot, state, {spec_.path.speed, change, 0, true},
                                        spec_.tracker.singular_radius),
                          unwrapped_heading(state), spec_.tracker.limits),
-                detections);
+                detections, cones);
     } else {
-      u = guard(state, tracker_.command(state, path_.sample(t_ref)), detections);
+      u = guard(state, tracker_.command(state, path_.sample(t_ref)), detections, cones);
     }
     state = step(spec_.autopilot, state, u, dt);
     for (Obstacle& o : obstacles) o.update(dt, pos, vel);

@@ -120,9 +120,11 @@ class Simulation {
  private:
   /// The tracker's command `u`, unless it would turn the UAV toward an obstacle point nearer
   /// than engage_distance: then the nearest course keeping every such point abeam or behind,
-  /// at the path's speed (docs/uav.md, "Arbitration").
+  /// at the path's speed (docs/uav.md, "Arbitration"). `cones` is the run's scratch for the
+  /// detections' collision cones (computed once per call, reserved by run(): no allocation).
   [[nodiscard]] Command guard(const State& s, const Command& u,
-                              std::span<const Detection> detections) const;
+                              std::span<const Detection> detections,
+                              std::vector<CollisionCone>& cones) const;
 
   /// Tag of the constructor that takes a spec which has passed ScenarioSpec::validate.
   struct Validated {};
