@@ -167,8 +167,7 @@ Simulation::Simulation(Validated /*tag*/, ScenarioSpec spec,
         return Sensor(s, "/sensor");
       }()) {}
 
-Command Simulation::guard(const State& s, const Command& u,
-                          std::span<const Detection> detections,
+Command Simulation::guard(const State& s, const Command& u, std::span<const Detection> detections,
                           std::vector<CollisionCone>& cones) const {
   const Vec2 vel = velocity(s);
   // The change of course the command asks for: the unicycle's heading is its course; the
