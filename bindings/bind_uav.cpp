@@ -58,12 +58,13 @@ Run run_scenario(const uav::ScenarioSpec& spec, const std::optional<uav::Avoider
       fuzzy_policy ? std::make_shared<const fuzzy::Engine>(fuzzy_policy->engine()) : nullptr};
 }
 
-template <typename F>
-py::array_t<double> sample_column(const Run& run, F&& f) {
+/// One field of every sample as a numpy array of T.
+template <typename T = double, typename F>
+py::array_t<T> sample_column(const Run& run, F&& f) {
   const std::vector<uav::Sample>& s = run.result.samples;
-  py::array_t<double> out(static_cast<py::ssize_t>(s.size()));
-  double* dst = out.mutable_data();
-  for (std::size_t i = 0; i < s.size(); ++i) dst[i] = f(s[i]);
+  py::array_t<T> out(static_cast<py::ssize_t>(s.size()));
+  T* dst = out.mutable_data();
+  for (std::size_t i = 0; i < s.size(); ++i) dst[i] = static_cast<T>(f(s[i]));
   return out;
 }
 
@@ -563,12 +564,8 @@ Picklable (every logged number, exactly) and copyable.
                              })
       .def_property_readonly("mode",
                              [](const Run& r) {
-                               const std::vector<uav::Sample>& s = r.result.samples;
-                               py::array_t<std::uint8_t> out(static_cast<py::ssize_t>(s.size()));
-                               for (std::size_t i = 0; i < s.size(); ++i) {
-                                 out.mutable_data()[i] = static_cast<std::uint8_t>(s[i].mode);
-                               }
-                               return out;
+                               return sample_column<std::uint8_t>(
+                                   r, [](const uav::Sample& s) { return s.mode; });
                              })
       .def_property_readonly("metrics", [](const Run& r) { return metrics_dict(r.result.metrics); })
       .def_property_readonly("episodes",
